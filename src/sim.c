@@ -1528,60 +1528,108 @@ static enum phase_end hold_phase(struct run *u)
 	return end;
 }
 
+/* Along a braking curve from (x0, v0) at b, at time t: the signs that pick
+ * the branch of each work integrand.  g[0] = m_eff b - W (braking force
+ * asked; below 0 the train needs traction), g[1] = g[0] - F_regen,
+ * g[2] = F_regen v - P_regen, g[3] = g[0] v - P_regen: between two of their
+ * roots min(F_b, F_regen, P_regen/v) keeps one branch. */
+static int brake_signs(struct ts_sim *s, double x0, double v0, double t, double *g)
+{
+	double b = s->decel_mps2, v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+	struct fstate f;
+	g[0] = s->meff_kg * b - resistance(s, x, v, &f);
+	if (!(s->regen_force_N > 0 && s->regen_power_W > 0))
+		return 1;
+	g[1] = g[0] - s->regen_force_N;
+	g[2] = s->regen_force_N * v - s->regen_power_W;
+	g[3] = g[0] * v - s->regen_power_W;
+	return 4;
+}
+
+/* The root of sign function @j in [lo, hi], where it changes sign: bisection
+ * to the last representable time (60 halvings at most). */
+static double brake_root(struct ts_sim *s, double x0, double v0, int j, double lo, double hi)
+{
+	double g[4];
+	brake_signs(s, x0, v0, lo, g);
+	int neg = g[j] < 0;
+	for (int i = 0; i < 60; i++) {
+		double mid = lo + (hi - lo) / 2;
+		if (mid <= lo || mid >= hi)
+			break;
+		brake_signs(s, x0, v0, mid, g);
+		if ((g[j] < 0) == neg)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo + (hi - lo) / 2;
+}
+
+#define BRAKE_SCAN 16 /* samples of the sign functions along one braking curve */
+
 /* Increments of the work integrals over tau of braking at b from (x0, v0):
  * v = v0 - b t, x = x0 + v0 t - b t^2/2.  W v is a polynomial of degree 5
  * in t (the aerodynamic factor and the open-air share are linear in x), so
- * 3-point Gauss-Legendre is exact where the braking force keeps its sign;
- * elsewhere, and for the electric share (min(F_b, F_regen, P_regen/v)),
- * composite Gauss on 16 pieces. */
+ * 3-point Gauss-Legendre is exact on every piece where each integrand keeps
+ * one branch: F_b = max(m_eff b - W, 0), its traction counterpart, and the
+ * electric share min(F_b, F_regen, P_regen/v) (P_regen/v times v is
+ * constant).  The curve is cut at the roots of the sign functions
+ * (brake_signs), found from BRAKE_SCAN samples and bisection; a pair of
+ * roots closer together than a sample's spacing (a tangency) can be missed,
+ * at an error of the order of the sliver between them. */
 static void brake_work(struct ts_sim *s, double x0, double v0, double tau, double *dy)
 {
 	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
 	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double b = s->decel_mps2;
-	int pieces = 1;
-	for (int pass = 0; pass < 2; pass++) {
-		double trac = 0, brake = 0, elec = 0, res = 0;
-		int mixed = 0;
-		double sign = 0;
-		for (int k = 0; k < pieces; k++) {
-			double t0 = tau * k / pieces, h = tau / pieces;
-			for (int q = 0; q < 3; q++) {
-				double t = t0 + h / 2 * (1 + gx[q]);
-				double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
-				struct fstate f;
-				double W = resistance(s, x, v, &f);
-				double need = s->meff_kg * b - W;
-				double wq = gw[q] * h / 2 * v;
-				if (sign == 0)
-					sign = need >= 0 ? 1 : -1;
-				else if ((need >= 0 ? 1 : -1) != sign)
-					mixed = 1;
-				double Fb = need > 0 ? need : 0;
-				trac += (need < 0 ? -need : 0) * wq;
-				brake += Fb * wq;
-				elec += electric_brake(s, Fb, v) * wq;
-				res += (W - f.w_grad / 1000.0 * s->weight_N) * wq;
+	double cut[2 + 4 * BRAKE_SCAN];
+	int nc = 0;
+	double g0[4], g1[4];
+	int ng = brake_signs(s, x0, v0, 0, g0);
+	cut[nc++] = 0;
+	for (int k = 1; k <= BRAKE_SCAN; k++) {
+		double ta = tau * (k - 1) / BRAKE_SCAN, tb = tau * k / BRAKE_SCAN;
+		brake_signs(s, x0, v0, tb, g1);
+		int first = nc;
+		for (int j = 0; j < ng; j++)
+			if ((g0[j] < 0) != (g1[j] < 0)) {
+				double r = brake_root(s, x0, v0, j, ta, tb);
+				int i = nc++;
+				for (; i > first && cut[i - 1] > r; i--)
+					cut[i] = cut[i - 1];
+				cut[i] = r;
 			}
-		}
-		if (pass == 0 && (mixed || s->regen_force_N > 0)) {
-			/* the exact parts from the single interval, the rest from pieces */
-			dy[Y_RES] = res;
-			pieces = 16;
-			continue;
-		}
-		dy[Y_TRAC] = trac;
-		dy[Y_BRAKE] = brake;
-		dy[Y_ELEC] = elec;
-		if (pass == 0)
-			dy[Y_RES] = res;
-		break;
+		memcpy(g0, g1, sizeof g0);
 	}
+	cut[nc++] = tau;
+	double trac = 0, brake = 0, elec = 0, res = 0;
+	for (int k = 0; k + 1 < nc; k++) {
+		double h = cut[k + 1] - cut[k];
+		if (h <= 0)
+			continue;
+		for (int q = 0; q < 3; q++) {
+			double t = cut[k] + h / 2 * (1 + gx[q]);
+			double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+			struct fstate f;
+			double W = resistance(s, x, v, &f);
+			double need = s->meff_kg * b - W;
+			double wq = gw[q] * h / 2 * v;
+			double Fb = need > 0 ? need : 0;
+			trac += (need < 0 ? -need : 0) * wq;
+			brake += Fb * wq;
+			elec += electric_brake(s, Fb, v) * wq;
+			res += (W - f.w_grad / 1000.0 * s->weight_N) * wq;
+		}
+	}
+	dy[Y_TRAC] = trac;
+	dy[Y_BRAKE] = brake;
+	dy[Y_ELEC] = elec;
+	dy[Y_RES] = res;
 	double x1 = x0 + v0 * tau - b * tau * tau / 2;
 	dy[Y_GRAD] = s->weight_N / 1000.0 *
 		     ts_profile_mean_integral(&s->tk.gradient, x0, x1, s->tk.train_length_m);
 }
-
 
 static enum phase_end brake_phase(struct run *u, double t_run0)
 {
