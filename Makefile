@@ -3,6 +3,7 @@
 #   make run        the main job on the shipped data, results under out/
 #   make test       every test, plainly and under ASan/UBSan; ends with "N passed, N failed"
 #   make bench      benchmarks (not part of the tests)
+#   make mutants    plant small bugs one at a time; report which tests catch each
 #   make deps       install the Debian packages the build needs (as root)
 #   make SANITIZE=address,undefined test   the same tests under ASan/UBSan in build/san/
 
@@ -43,7 +44,7 @@ BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 DEB_PKGS := libsundials-dev libnlopt-dev libyaml-dev libcairo2-dev libfontconfig-dev pkg-config \
             valgrind clang libclang-rt-14-dev
 
-.PHONY: all deps run test tests-bin bench clean
+.PHONY: all deps run test tests-bin bench mutants clean
 all: $(BUILD)/libtrainsim.a $(BUILD)/trainsim
 
 deps:
@@ -110,6 +111,11 @@ tests-bin: $(UNIT_BIN)
 bench: deps
 	@$(MAKE) --no-print-directory all $(BENCH_BIN)
 	sh bench/run.sh $(BUILD)
+
+# make mutants: plant each small bug of tests/mutants/list.txt in a scratch
+# copy, one at a time, and report which tests catch it (not part of make test)
+mutants: deps
+	python3 tools/mutants.py
 
 clean:
 	rm -rf build
