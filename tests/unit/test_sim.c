@@ -1,6 +1,8 @@
-/* test_sim.c - the CVODE simulator against closed forms (DESIGN.md), the
- * energy balance, the speed ceiling with the train-length rule, stopping
- * accuracy, convergence in the tolerance, and stalls. */
+/* test_sim.c - the CVODE simulator against closed forms (each written out
+ * beside its check; the equations of motion are those at the head of
+ * src/sim.c) and against a reference integration in distance written here,
+ * the energy balance, the speed ceiling with the train-length rule, stopping
+ * accuracy, convergence in the tolerance, stalls and curve resistance. */
 #include "check.h"
 
 #include <math.h>
@@ -49,6 +51,327 @@ static const struct ts_trace_row *first_row(const struct ts_sim_result *r, enum 
 		if (r->trace[i].regime == reg)
 			return &r->trace[i];
 	return NULL;
+}
+
+/* ---- the reference: the fastest run integrated apart from the simulator ----
+ *
+ * Written from the model's equations alone (no ts_sim_*, ts_phys_* or
+ * track code; the route file is read for its data only), for an EL 18
+ * hauling a trailing mass M of wagon_4x18t (rolling_stock/el18.yaml,
+ * wagon_4x18t.yaml; the equations of src/physics.c and src/sim.c):
+ *   effort      F(v) = min(275 kN, P/v, mu(v) g 82.2 t), P = 5.8333333 MW,
+ *               mu = 0.161 + 7.5/(3.6 v + 44) (Curtius-Kniffler, v in m/s)
+ *   resistance  W = g/1000 [2.2 x 82.2 t + f_aero 3 (3.6 v/100)^2 82.2 t
+ *               + 5 M + (w_g + w_c) (82.2 t + M)], the line terms w_g, w_c
+ *               and the tunnel factor f_aero averaged over the train
+ *               [s - L, s] (strip model; before the line's start its first
+ *               piece), Röckl w_c = 650/(R - 55) (R >= 400 m), 750/R
+ *               (150 < R < 400 m), 5 (R <= 150 m)
+ *   mass        m_eff = 1.09 x 82.2 t + M (72 + 0.0982 x 22)/72 (each
+ *               vehicle's factor on its tare), L = 18.5 m + 15 m M/72 t
+ * The kinetic energy per effective mass e = v^2/2 obeys de/ds = (F - W)/m_eff;
+ * it is integrated with classical RK4 in fixed steps of distance, the grid
+ * holding every point where a line term has a kink (each breakpoint b, and
+ * b + L), and capped at every step by the ceiling (the lowest limit over
+ * [s - L, s] and the train's 120 km/h) and by the braking envelope
+ * v^2 <= v_t^2 + 2 b (x_t - s), b = 0.5 m/s2, of every drop (x_t, v_t) of
+ * the ceiling ahead and of the next stop.  The time of a step is
+ * 2 h/(v_i + v_i+1), exact under a constant acceleration. */
+struct ref_prof {
+	size_t n;
+	double x[64], val[64]; /* val[k] from x[k] to x[k + 1]; val[0] before x[0] */
+};
+
+struct ref_run {
+	const struct ts_route *r;
+	double M_kg, meff_kg, L_m, g;
+	struct ref_prof grad, curve, aero;
+	double h_m;           /* the step */
+	double vcross_mps;    /* > 0: report where the speed first falls below this
+				 after having reached it */
+	/* results */
+	int stalled;
+	double stall_at_m, time_s, vmax_mps;
+	double cross_at_m;    /* NAN: never */
+	double worst_short_N; /* largest W(s, vcross) - F(vcross) while below vcross */
+};
+
+static void prof_add(struct ref_prof *p, double x, double val)
+{
+	if (p->n && p->x[p->n - 1] == x)
+		p->n--; /* a later piece at the same place replaces it */
+	p->x[p->n] = x;
+	p->val[p->n] = val;
+	p->n++;
+}
+
+static double rockl_permille(double R)
+{
+	return R >= 400 ? 650 / (R - 55) : R > 150 ? 750 / R : 5;
+}
+
+/* The mean over [s - L, s] (L = 0: the value of the piece holding @mid,
+ * a point inside the step, so that a step never reads the piece beyond it). */
+static double prof_mean(const struct ref_prof *p, double s, double L, double mid)
+{
+	if (!(L > 0)) {
+		double v = p->val[0];
+		for (size_t k = 0; k < p->n; k++)
+			if (p->x[k] <= mid)
+				v = p->val[k];
+		return v;
+	}
+	double sum = 0;
+	for (size_t k = 0; k < p->n; k++) {
+		double a = k ? p->x[k] : -INFINITY, b = k + 1 < p->n ? p->x[k + 1] : INFINITY;
+		double lo = a > s - L ? a : s - L, hi = b < s ? b : s;
+		if (hi > lo)
+			sum += p->val[k] * (hi - lo);
+	}
+	return sum / L;
+}
+
+static void ref_setup(struct ref_run *q, const struct ts_route *r, double M_kg)
+{
+	memset(q, 0, sizeof *q);
+	q->r = r;
+	q->M_kg = M_kg;
+	q->g = 9.81;
+	q->meff_kg = 1.09 * 82.2e3 + M_kg * (72 + 0.0982 * 22) / 72;
+	q->L_m = 18.5 + 15 * M_kg / 72e3;
+	q->h_m = 1.0 / 16;
+	for (size_t k = 0; k < r->ngradients; k++)
+		prof_add(&q->grad, r->gradients[k].from_m, r->gradients[k].value);
+	prof_add(&q->curve, 0, 0);
+	for (size_t k = 0; k < r->ncurves; k++) {
+		prof_add(&q->curve, r->curves[k].from_m, rockl_permille(r->curves[k].value));
+		prof_add(&q->curve, r->curves[k].to_m, 0);
+	}
+	prof_add(&q->aero, 0, 1);
+	for (size_t k = 0; k < r->ntunnels; k++) {
+		prof_add(&q->aero, r->tunnels[k].from_m, r->tunnels[k].value);
+		prof_add(&q->aero, r->tunnels[k].to_m, 1);
+	}
+}
+
+static double ref_effort(const struct ref_run *q, double v)
+{
+	double F = 275e3, adh = (0.161 + 7.5 / (3.6 * v + 44)) * q->g * 82.2e3;
+	if (v > 0 && 5.8333333e6 / v < F)
+		F = 5.8333333e6 / v;
+	return adh < F ? adh : F;
+}
+
+static double ref_resistance(const struct ref_run *q, double s, double v, double mid)
+{
+	double w_line = prof_mean(&q->grad, s, q->L_m, mid) + prof_mean(&q->curve, s, q->L_m, mid);
+	double aero = prof_mean(&q->aero, s, q->L_m, mid), vk = 3.6 * v / 100;
+	return q->g / 1000 *
+	       (2.2 * 82.2e3 + aero * 3 * vk * vk * 82.2e3 + 5 * q->M_kg +
+		w_line * (82.2e3 + q->M_kg));
+}
+
+static double ref_dedx(const struct ref_run *q, double s, double e, double mid)
+{
+	double v = e > 0 ? sqrt(2 * e) : 0;
+	return (ref_effort(q, v) - ref_resistance(q, s, v, mid)) / q->meff_kg;
+}
+
+/* The ceiling at head position @s: the lowest limit over [s - L, s]. */
+static double ref_ceiling(const struct ref_run *q, double s)
+{
+	double c = 120 / 3.6;
+	for (size_t k = 0; k < q->r->nlimits; k++) {
+		double a = q->r->limits[k].from_m;
+		double b = k + 1 < q->r->nlimits ? q->r->limits[k + 1].from_m : INFINITY;
+		if (a <= s && b > s - q->L_m && q->r->limits[k].value < c)
+			c = q->r->limits[k].value;
+	}
+	return c;
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/* The first piece of a section, from rest at @x0 to @x1: the speed grows as
+ * the root of the distance there, which fixed steps of distance meet with
+ * an error of the step's own order, so it is integrated in time (RK4 on
+ * (s, v), steps of 1 ms, the last one cut by halving to end at @x1).  The
+ * time taken; *@e the kinetic energy per mass at @x1. @q's worst_short_N
+ * is kept along the way. */
+static double ref_start(struct ref_run *q, double x0, double x1, double *e)
+{
+	double s = x0, v = 0, t = 0, mid = (x0 + x1) / 2;
+	for (;;) {
+		double dt = 1e-3, s1 = 0, v1 = 0;
+		for (int it = 0; it < 60; it++) {
+			double a1 = (ref_effort(q, v) - ref_resistance(q, s, v, mid)) / q->meff_kg;
+			double p2 = s + dt / 2 * v, w2 = v + dt / 2 * a1;
+			double a2 = (ref_effort(q, w2) - ref_resistance(q, p2, w2, mid)) / q->meff_kg;
+			double p3 = s + dt / 2 * w2, w3 = v + dt / 2 * a2;
+			double a3 = (ref_effort(q, w3) - ref_resistance(q, p3, w3, mid)) / q->meff_kg;
+			double p4 = s + dt * w3, w4 = v + dt * a3;
+			double a4 = (ref_effort(q, w4) - ref_resistance(q, p4, w4, mid)) / q->meff_kg;
+			s1 = s + dt / 6 * (v + 2 * w2 + 2 * w3 + w4);
+			v1 = v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+			if (s1 <= x1 + 1e-12 * (1 + fabs(x1)))
+				break;
+			dt /= 2; /* past the end: halve the step down onto it */
+		}
+		t += dt;
+		s = s1;
+		v = v1;
+		if (q->vcross_mps > 0 && v < q->vcross_mps) {
+			double sh = ref_resistance(q, s, q->vcross_mps, mid) - ref_effort(q, q->vcross_mps);
+			if (sh > q->worst_short_N)
+				q->worst_short_N = sh;
+		}
+		if (s >= x1 - 1e-11 * (1 + fabs(x1)))
+			break;
+	}
+	*e = v * v / 2;
+	return t;
+}
+
+/* Run the section from stop @i (at rest) to stop i + 1. */
+static void ref_section(struct ref_run *q, size_t i)
+{
+	const struct ts_route *r = q->r;
+	double x0 = r->stops[i].at_m, x1 = r->stops[i + 1].at_m, L = q->L_m, b = 0.5;
+	/* the grid's fixed points and the braking targets */
+	double pts[512], tx[64], tv[64];
+	size_t np = 0, nt = 0;
+	pts[np++] = x0;
+	pts[np++] = x1;
+	const struct ref_prof *ps[3] = {&q->grad, &q->curve, &q->aero};
+	for (int j = 0; j < 3; j++)
+		for (size_t k = 0; k < ps[j]->n; k++) {
+			pts[np++] = ps[j]->x[k];
+			pts[np++] = ps[j]->x[k] + L;
+		}
+	for (size_t k = 0; k < r->nlimits; k++) {
+		double a = r->limits[k].from_m;
+		pts[np++] = a;
+		pts[np++] = a + L;
+		if (a > x0 && a < x1 && ref_ceiling(q, a) < ref_ceiling(q, a - 1e-6)) {
+			tx[nt] = a;
+			tv[nt++] = ref_ceiling(q, a);
+		}
+	}
+	tx[nt] = x1;
+	tv[nt++] = 0;
+	qsort(pts, np, sizeof *pts, cmp_dbl);
+	double e = 0, t = 0, s = x0;
+	int armed = 0;
+	q->stalled = 0;
+	q->time_s = 0;
+	q->vmax_mps = 0;
+	q->cross_at_m = NAN;
+	q->worst_short_N = -INFINITY;
+	const double e_stall = 0.5 * 0.01 * 0.01; /* the stall speed, 0.01 m/s */
+	for (size_t k = 0; k + 1 < np; k++) {
+		double a = pts[k], z = pts[k + 1];
+		if (z <= x0 || a >= x1 || z - a < 1e-9)
+			continue;
+		a = a < x0 ? x0 : a;
+		z = z > x1 ? x1 : z;
+		if (a == x0) {
+			/* the first piece from rest in time: below its ceiling, which
+			 * the speed, rising all along, must not reach there */
+			t = ref_start(q, x0, z, &e);
+			double c = ref_ceiling(q, (x0 + z) / 2);
+			if (!(sqrt(2 * e) < c)) {
+				q->stalled = 1; /* not this reference's case: fail loudly */
+				q->stall_at_m = NAN;
+				return;
+			}
+			s = z;
+			q->vmax_mps = sqrt(2 * e);
+			continue;
+		}
+		long n = (long)ceil((z - a) / q->h_m);
+		double h = (z - a) / (double)n;
+		for (long m = 0; m < n; m++) {
+			double s1 = a + h * (double)(m + 1), mid = s + h / 2;
+			double k1 = ref_dedx(q, s, e, mid);
+			double k2 = ref_dedx(q, mid, e + h / 2 * k1, mid);
+			double k3 = ref_dedx(q, mid, e + h / 2 * k2, mid);
+			double k4 = ref_dedx(q, s1, e + h * k3, mid);
+			double e1 = e + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+			/* the cap: the ceiling within the step (a drop at its end
+			 * counts, a rise only beyond it) and the braking envelope */
+			double c = ref_ceiling(q, mid), c1 = ref_ceiling(q, s1);
+			c = c1 < c ? c1 : c;
+			double cap = c * c;
+			for (size_t j = 0; j < nt; j++)
+				if (tx[j] >= s1 && tv[j] * tv[j] + 2 * b * (tx[j] - s1) < cap)
+					cap = tv[j] * tv[j] + 2 * b * (tx[j] - s1);
+			if (e1 > cap / 2)
+				e1 = cap / 2;
+			double v0 = sqrt(2 * e), v1 = e1 > 0 ? sqrt(2 * e1) : 0;
+			if (e1 <= e_stall && s1 < x1 - 1e-9 && e1 < e) {
+				/* stalled within the step: where e falls to the stall speed */
+				q->stalled = 1;
+				q->stall_at_m = s + h * (e - e_stall) / (e - e1);
+				return;
+			}
+			if (q->vcross_mps > 0) {
+				double vc = q->vcross_mps;
+				if (v0 >= vc)
+					armed = 1;
+				if (armed && v1 < vc && v0 >= vc && isnan(q->cross_at_m) &&
+				    e1 < cap / 2 * (1 - 1e-12))
+					q->cross_at_m = s + h * (e - vc * vc / 2) / (e - e1);
+				if (!armed && v1 < vc) {
+					double sh = ref_resistance(q, s1, vc, mid) - ref_effort(q, vc);
+					if (sh > q->worst_short_N)
+						q->worst_short_N = sh;
+				}
+			}
+			t += 2 * h / (v0 + v1);
+			if (v1 > q->vmax_mps)
+				q->vmax_mps = v1;
+			e = e1;
+			s = s1;
+		}
+	}
+	q->time_s = t;
+}
+
+/* Where the reference puts the stall (@vcross 0) or the fall below @vcross
+ * in stop @i's section, at the step @h; NAN: nowhere. */
+static double ref_place(const struct ts_route *r, double M_kg, double vcross, size_t i, double h,
+			struct ref_run *q)
+{
+	ref_setup(q, r, M_kg);
+	q->h_m = h;
+	q->vcross_mps = vcross;
+	ref_section(q, i);
+	return vcross > 0 ? q->cross_at_m : q->stalled ? q->stall_at_m : NAN;
+}
+
+/* The simulator's place @got_m against the reference's at the step 1/16 m.
+ * On the three cases here the reference moves by 1.2, 0.6 and 0.006 mm
+ * from the step 1 m to 1/4 m, by 0.17, 1.4 and 0.001 mm from 1/4 m to
+ * 1/16 m and by 0.02, 0.09 and 0.000 mm from 1/16 m to 1/64 m, so at 1/16 m
+ * it is within 0.1 mm of the converged place; the simulator (CVODE at rtol
+ * 1e-8, its events placed by root finding) is within 0.3 mm of it: 1 mm. */
+static void check_ref_place(double got_m, const struct ts_route *r, double M_kg, double vcross,
+			    size_t i, const char *what)
+{
+	struct ref_run q, qc;
+	double want = ref_place(r, M_kg, vcross, i, 1.0 / 16, &q);
+	double coarse = ref_place(r, M_kg, vcross, i, 0.25, &qc);
+	CHECK(!isnan(want) && !isnan(coarse), "%s: the reference finds the place", what);
+	if (isnan(want) || isnan(coarse))
+		return;
+	CHECK(fabs(want - coarse) < 2e-3, "%s: the reference converged (%.6f m at 1/16 m, %.6f m "
+	      "at 1/4 m)", what, want, coarse);
+	CHECK_NEAR(got_m, want, 1e-3, 0, what);
+	printf("# %s: simulator %.6f m, reference %.6f m\n", what, got_m, want);
 }
 
 /* Acceleration from rest under a constant 200 kN against Davis resistance,
@@ -213,7 +536,12 @@ static void stalls(void)
 	CHECK(st == TS_ERR_PHYSICS, "stall is a physics result (status %d)", st);
 	double at = 0;
 	CHECK(sscanf(u.e.msg, "train stalls at %lf km", &at) == 1, "stall message: %s", u.e.msg);
-	CHECK(at > 2 && at < 8, "stall on the bank (2 to 8 km): %.3f km", at);
+	/* the reference: 2 km of level track from rest, 13.27 m/s (47.8 km/h) at
+	 * the foot of the bank, 10.06 m/s once the whole train (468.5 m) is on
+	 * it, then 267.7 m more to the stall speed: 2736.165 m
+	 * (tests/golden/run_stall/why) */
+	check_ref_place(u.res.failed_at_m, u.route, 30 * 72e3, 0, 0, "bank: the stall");
+	CHECK_NEAR(at, 2.736, 1e-9, 0, "bank: the stall printed to the metre (2736.165 m)");
 	/* at standstill on 25 permille: 9.81/1000 (2.2*82.2 + 5*2160 + 25*2242.2) = 657.6 kN needed,
 	 * the CK adhesion limit (0.161 + 7.5/44) 82.2 t 9.81 = 267.3 kN available */
 	CHECK(strstr(u.e.msg, "on 25.0 permille: needs 658 kN, has 267 kN") != NULL, "stall: %s", u.e.msg);
@@ -517,13 +845,136 @@ static void threads_failure(void)
 		o.threads = k ? 3 : 1;
 		enum ts_status st = run(&u[k], "routes/demo.yaml", "rolling_stock",
 					"el18 + 22*wagon_4x18t", &o);
-		CHECK(st == TS_ERR_PHYSICS && strstr(u[k].e.msg, "train stalls at 21.2"),
+		CHECK(st == TS_ERR_PHYSICS && strstr(u[k].e.msg, "train stalls at 21.242 km"),
 		      "stall on %d threads: %s", o.threads, u[k].e.msg);
 	}
+	/* the reference from Bravo (14.6 km, at rest): 54.4 km/h at most, then
+	 * the speed runs out on the bank, in the rear half of the train still in
+	 * the 450 m curve of 20.2 to 21.0 km: 21241.680 m */
+	if (u[0].route)
+		check_ref_place(u[0].res.failed_at_m, u[0].route, 22 * 72e3, 0, 1,
+				"demo line, 22 wagons: the stall");
 	CHECK(u[0].res.ntrace == u[1].res.ntrace && u[0].res.run_time_s == u[1].res.run_time_s,
 	      "the stalled run's course is the same on 1 and 2 threads");
 	done(&u[0]);
 	done(&u[1]);
+}
+
+/* The minimum speed of 80 km/h broken on the demo line by 15 wagons
+ * (tests/golden/run_min_speed_fail): from Bravo the train reaches 80 km/h on
+ * the 5 permille and 81.9 km/h at most (18.21 km), never the ceiling (100
+ * km/h to 16.2435 km, then 120, 100 from 19.0 km), and the bank of 11.5
+ * permille from 18.0 km takes it below 80 km/h at 19759.627 m by the
+ * reference.  Below 80 km/h after the stop it could
+ * pass 80 km/h everywhere on the way (the reference's largest W(80) - F(80)
+ * there is -65.3 kN), so the rule is broken by the fall, not by the climb
+ * out of the stop.  At 80 km/h = 22.222 m/s on 11.5 permille, wholly on the
+ * bank (18.0 + 0.2435 km < 19.76 km) and in no curve:
+ *   needs 9.81/1000 (2.2 x 82.2 + 3 x 0.8^2 x 82.2 + 5 x 1080 + 11.5 x 1162.2)
+ *       = 9.81/1000 x 19103.964 = 187.4099 kN,
+ *   has   (0.161 + 7.5/(80 + 44)) 9.81 x 82.2 = 178.6162 kN (adhesion; P/v is
+ *         262.5 kN). */
+static void min_speed_fall(void)
+{
+	struct ts_sim_opts o = TS_SIM_OPTS_INIT;
+	o.min_speed_mps = 80 / 3.6;
+	struct setup u;
+	enum ts_status st = run(&u, "routes/demo.yaml", "rolling_stock", "el18 + 15*wagon_4x18t", &o);
+	CHECK(st == TS_ERR_PHYSICS && u.res.below_min_speed && !u.res.cannot_reach_min_speed,
+	      "15 wagons fall below 80 km/h (%d: %s)", st, u.e.msg);
+	const char *want = "train falls below the minimum speed of 80.0 km/h at 19.760 km on "
+			   "11.5 permille: needs 187 kN, has 179 kN";
+	CHECK_STR(u.e.msg, want, "message");
+	if (u.route) {
+		check_ref_place(u.res.failed_at_m, u.route, 15 * 72e3, 80 / 3.6, 1,
+				"demo line, 15 wagons: below 80 km/h");
+		struct ref_run q;
+		ref_place(u.route, 15 * 72e3, 80 / 3.6, 1, 1.0 / 16, &q);
+		CHECK(q.worst_short_N < 0 && q.vmax_mps < 100 / 3.6,
+		      "the reference: 80 km/h can be passed after the stop (%.1f kN short at worst), "
+		      "the ceiling never reached in the section (%.2f km/h)", q.worst_short_N / 1000,
+		      q.vmax_mps * 3.6);
+	}
+	CHECK_NEAR(u.res.failed_needs_N, 9.81 * 19103.964, 0, 1e-6, "needs 187.41 kN at 80 km/h");
+	CHECK_NEAR(u.res.failed_has_N, (0.161 + 7.5 / 124) * 9.81 * 82.2e3, 0, 1e-6,
+		   "has 178.62 kN at 80 km/h");
+	CHECK_NEAR(u.res.failed_gradient_permille, 11.5, 1e-9, 0, "on the bank");
+	done(&u);
+}
+
+/* Curve resistance by hand: the const_effort train (100 t, 20 m, a constant
+ * 200 kN against W = 2000 + 40 v + 8 v^2 N, m_eff 105 t, braking 0.5 m/s2)
+ * on tests/data/routes/curve_hold.yaml, level and limited to 30 m/s as the
+ * flat line, holds 30 m/s through a curve in each of Röckl's ranges:
+ * 650/(500 - 55) = 1.460674 permille over 2000 m, 750/300 = 2.5 over 1000 m,
+ * 5 (R <= 150 m) over 500 m; at M g = 981 kN their work is
+ *   981 kN (1.460674 x 2 + 2.5 x 1 + 5 x 0.5) km = 7.770843 MJ (2.158567 kWh)
+ * and with 800/R (1.6, 2.666667, 6.666667 permille) 9.0252 MJ (2.507 kWh).
+ * Holding on the level the effort is F = W(30) + w_c M g, so the wheel work
+ *   E_wheel = F s_v + W(30) (19100 - s_v) + the curve work,
+ * s_v the closed-form distance to 30 m/s (closed_form_effort), braking from
+ * 19100 m traction-free (m_eff b = 52.5 kN is more than W); the work against
+ * resistance adds the accelerating phase's F s_v - m_eff V^2/2 and the
+ * braking phase's int W dx = 900 A + (2/3) 900^1.5 B + 900^2/2 C = 5.76 MJ
+ * (v^2 = 900 - x).  The running time is the flat line's: the curves never
+ * slow the train.  Under the strip model the mean over the train integrates
+ * to the same work, each curve being wholly passed while holding. */
+static void curve_hold(void)
+{
+	const double m = 100e3 * 1.05, A = 2000, B = 40, C = 8, F = 200e3, V = 30, Mg = 100e3 * 9.81;
+	double disc = sqrt(B * B - 4 * C * (A - F));
+	double p = (-B + disc) / (2 * C), q = (-B - disc) / (2 * C);
+	double k = m / (C * (p - q));
+	double t_v = k * log(p * (V - q) / (-q * (p - V)));
+	double s_v = k * (-p * log((p - V) / p) + q * log((V - q) / (-q)));
+	double W_V = A + B * V + C * V * V, s_b = 20000 - V * V / (2 * 0.5);
+	double I_b = 900 * A + 2.0 / 3 * pow(900, 1.5) * B + 900.0 * 900 / 2 * C;
+	static const double from[3] = {6000, 10000, 13000}, len[3] = {2000, 1000, 500};
+	for (int model = 0; model < 3; model++) {
+		int r800 = model == 2;
+		double wc[3] = {650.0 / 445, 750.0 / 300, 5};
+		if (r800) {
+			wc[0] = 800.0 / 500;
+			wc[1] = 800.0 / 300;
+			wc[2] = 800.0 / 120;
+		}
+		double curve_J = Mg / 1000 * (wc[0] * len[0] + wc[1] * len[1] + wc[2] * len[2]);
+		struct ts_sim_opts o = TS_SIM_OPTS_INIT;
+		o.record = 1;
+		o.mass_model = model == 1 ? TS_MASS_POINT : TS_MASS_STRIP;
+		o.phys.curve = r800 ? TS_CURVE_800R : TS_CURVE_ROCKL;
+		const char *what = model == 0 ? "Röckl, strip" : model == 1 ? "Röckl, point" : "800/R, strip";
+		char w[128];
+		struct setup u;
+		if (run(&u, "tests/data/routes/curve_hold.yaml", "tests/data/stock", "const_effort", &o)) {
+			CHECK(0, "curve run (%s): %s", what, u.e.msg);
+			done(&u);
+			continue;
+		}
+		snprintf(w, sizeof w, "%s: wheel work with the curves (closed form)", what);
+		CHECK_NEAR(u.res.energy_wheel_J, F * s_v + W_V * (s_b - s_v) + curve_J, 0, 1e-7, w);
+		snprintf(w, sizeof w, "%s: work against resistance (closed form)", what);
+		CHECK_NEAR(u.res.energy_resistance_J,
+			   F * s_v - m * V * V / 2 + W_V * (s_b - s_v) + curve_J + I_b, 0, 1e-7, w);
+		snprintf(w, sizeof w, "%s: running time as on the flat line", what);
+		CHECK_NEAR(u.res.running_time_s, t_v + (s_b - s_v) / V + V / 0.5, 0, 1e-7, w);
+		/* the point model's rows where the head enters each curve (an event
+		 * row holds the piece entered): holding, with the curve's own value */
+		int seen[3] = {0, 0, 0};
+		for (size_t i = 0; model == 1 && i < u.res.ntrace; i++) {
+			const struct ts_trace_row *r = &u.res.trace[i];
+			for (int c = 0; c < 3; c++)
+				if (fabs(r->s_m - from[c]) < 1e-6) {
+					CHECK(r->regime == TS_REG_HOLD, "holding into curve %d", c);
+					CHECK_NEAR(r->w_curve_permille, wc[c], 1e-12, 0, "the curve's permille");
+					CHECK_NEAR(r->effort_N, W_V + wc[c] * Mg / 1000, 1e-6, 0,
+						   "holding effort W(30) + w_c M g");
+					seen[c] = 1;
+				}
+		}
+		CHECK(model != 1 || (seen[0] && seen[1] && seen[2]), "a trace row at every curve");
+		done(&u);
+	}
 }
 
 /* A route built in memory with stops closer than the 1 mm resolution is
@@ -593,6 +1044,8 @@ int main(void)
 	threads_same_bits("db_642", "rolling_stock");
 	threads_same_bits("brake_force", "tests/data/stock");
 	threads_failure();
+	min_speed_fall();
+	curve_hold();
 	resolution();
 	return check_done("sim");
 }
