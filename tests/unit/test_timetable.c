@@ -1,7 +1,7 @@
 /* test_timetable.c - timetable files, and energy-efficient driving: on
  * every shipped timetable the eco run uses no more energy than the two
- * heuristics and is never late; a 10 % supplement on the level saves at
- * least 10 %. */
+ * heuristics and is never late; with a 10 % supplement on the level it
+ * saves what the optimum of a reference integration written here saves. */
 #include "check.h"
 
 #include <dirent.h>
@@ -119,6 +119,220 @@ static void parse_errors(void)
 	}
 }
 
+/* ---- the reference: the DB 425 on the flat line, driven apart from the
+ * simulator ----
+ *
+ * For tests/data/timetables/flat_10pct.yaml (rolling_stock/db_425.yaml on
+ * tests/data/routes/flat.yaml: 20 km level, 108 km/h = 30 m/s), from the
+ * model's equations alone (no ts_sim_* or ts_phys_*):
+ *   effort      F(v) = min(the effort table (linear in v, capped at 150 kN),
+ *               2350 kW / v, (0.161 + 7.5/(3.6 v + 44)) g 91.2 t) (adhesive
+ *               mass 114 t x 8/10 driven axles)
+ *   resistance  W(v) = 2617 + 22.21 (3.6 v) + 0.4886 (3.6 v)^2 N
+ *   mass        m_eff = 1.0484 x 114 t = 119.5176 t
+ *   braking     0.9 m/s2 into the stop: F_b = m_eff 0.9 - W, of which the
+ *               electric brake takes min(F_b, 140 kN, 2350 kW / v), 0.6 of it
+ *               returned
+ *   energy      input = wheel work / 0.85 - 0.6 x electric braking work
+ * A drive (vc, xc): full effort up to vc (at most 30 m/s), holding vc, no
+ * traction from xc on (coasting, W/m_eff), braking on v^2 = 2 x 0.9 (20 km
+ * - s).  e = v^2/2 is integrated in distance (RK4, step h, the grid holding
+ * xc); where a step meets the cruise speed or the braking curve, the place
+ * is interpolated and the step split there.  Wheel work: m_eff de plus the
+ * trapezoid of W while under traction, W(vc) ds holding; time 2 ds/(v0 + v1)
+ * per piece, exact under a constant acceleration. */
+static double r425_effort(double v)
+{
+	static const double kn[17] = {150, 150, 150, 150, 150, 150, 140, 120, 105,
+				      93,  84,  75,  70,  56,  52,  46,  40};
+	double x = 3.6 * v / 10, F;
+	if (x >= 16)
+		F = kn[16];
+	else {
+		int k = (int)x;
+		F = kn[k] + (x - k) * (kn[k + 1] - kn[k]);
+	}
+	F *= 1e3;
+	if (v > 0 && 2350e3 / v < F)
+		F = 2350e3 / v;
+	double adh = (0.161 + 7.5 / (3.6 * v + 44)) * 9.81 * 91.2e3;
+	return adh < F ? adh : F;
+}
+
+static double r425_W(double v)
+{
+	double k = 3.6 * v;
+	return 2617 + 22.21 * k + 0.4886 * k * k;
+}
+
+#define R425_M 119517.6
+#define R425_END 20000.0
+
+static double r425_elec(double v)
+{
+	double Fb = R425_M * 0.9 - r425_W(v), fe = Fb < 140e3 ? Fb : 140e3;
+	if (v > 0 && 2350e3 / v < fe)
+		fe = 2350e3 / v;
+	return fe;
+}
+
+static double r425_v(double e)
+{
+	return e > 0 ? sqrt(2 * e) : 0;
+}
+
+/* The drive (vc, xc) at the step @h: its time and input energy. */
+static void r425_drive(double vc, double xc, double h, double *T, double *E)
+{
+	if (vc > 30)
+		vc = 30;
+	double ec = vc * vc / 2, e = 0, s = 0, t = 0, wheel = 0, elec = 0;
+	enum { TRACTION, HOLD, COAST, BRAKE } ph = TRACTION;
+	double ends[2] = {xc < R425_END ? xc : R425_END, R425_END};
+	for (int seg = 0; seg < 2; seg++) {
+		double a = s, z = ends[seg];
+		if (z - a < 1e-12)
+			continue;
+		long n = (long)ceil((z - a) / h);
+		double hh = (z - a) / (double)n;
+		if (seg == 1 && ph != BRAKE)
+			ph = COAST;
+		for (long m = 0; m < n; m++) {
+			double s1 = m + 1 == n ? z : a + hh * (double)(m + 1), d = s1 - s;
+			double env1 = 0.9 * (R425_END - s1), v0 = r425_v(e);
+			if (ph == BRAKE) {
+				double v1 = r425_v(env1);
+				elec += d * (r425_elec(v0) + r425_elec(v1)) / 2;
+				t += 2 * d / (v0 + v1);
+				e = env1;
+				s = s1;
+				continue;
+			}
+			double e1;
+			if (ph == HOLD) {
+				e1 = ec;
+			} else {
+				double k1, k2, k3, k4;
+				int tr = ph == TRACTION;
+#define R425_DE(ee) (((tr ? r425_effort(r425_v(ee)) : 0) - r425_W(r425_v(ee))) / R425_M)
+				k1 = R425_DE(e);
+				k2 = R425_DE(e + d / 2 * k1);
+				k3 = R425_DE(e + d / 2 * k2);
+				k4 = R425_DE(e + d * k3);
+#undef R425_DE
+				e1 = e + d / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+				if (ph == COAST && e1 < 1e-6) {
+					/* coasting to a standstill short of the braking curve:
+					 * this drive never arrives */
+					*T = *E = INFINITY;
+					return;
+				}
+			}
+			/* the first of the cruise speed and the braking curve met in
+			 * the step: the share f of it run before */
+			double f = 1;
+			int to = -1;
+			if (ph == TRACTION && e1 > ec) {
+				f = (ec - e) / (e1 - e);
+				to = HOLD;
+			}
+			double env0 = 0.9 * (R425_END - s);
+			if (e1 > env1) {
+				double fb = (env0 - e) / ((e1 - env1) - (e - env0));
+				if (fb < f) {
+					f = fb;
+					to = BRAKE;
+				}
+			}
+			double sm = s + f * d, em = to == HOLD ? ec : to == BRAKE ? 0.9 * (R425_END - sm)
+							    : e1;
+			double vm = r425_v(em);
+			/* the piece [s, sm] in the phase the step began in */
+			if (ph == TRACTION)
+				wheel += R425_M * (em - e) + (sm - s) * (r425_W(v0) + r425_W(vm)) / 2;
+			else if (ph == HOLD)
+				wheel += r425_W(vc) * (sm - s);
+			if (sm > s)
+				t += 2 * (sm - s) / (v0 + vm);
+			if (to >= 0) {
+				/* the rest of the step in the new phase */
+				double v1;
+				if (to == HOLD) {
+					wheel += r425_W(vc) * (s1 - sm);
+					v1 = vc;
+					e1 = ec;
+				} else {
+					e1 = env1;
+					v1 = r425_v(e1);
+					elec += (s1 - sm) * (r425_elec(vm) + r425_elec(v1)) / 2;
+				}
+				if (s1 > sm)
+					t += 2 * (s1 - sm) / (vm + v1);
+				ph = to;
+			}
+			e = e1;
+			s = s1;
+		}
+	}
+	*T = t;
+	*E = wheel / 0.85 - 0.6 * elec;
+}
+
+/* The drive at cruise speed @vc coasting so late that it takes @T_s: the
+ * coasting point bisected to 1 mm; *E its energy (INFINITY: @vc cannot
+ * keep @T_s even without coasting). */
+static double r425_on_time(double vc, double T_s, double h, double *E)
+{
+	double lo = 0, hi = R425_END, T;
+	r425_drive(vc, hi, h, &T, E);
+	if (T > T_s) {
+		*E = INFINITY;
+		return hi;
+	}
+	for (int it = 0; it < 60 && hi - lo > 1e-3; it++) {
+		double mid = (lo + hi) / 2;
+		r425_drive(vc, mid, h, &T, E);
+		if (T > T_s)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	r425_drive(vc, hi, h, &T, E);
+	return hi;
+}
+
+/* The reference optimum of the drives (vc, xc) within @T_s: the cruise
+ * speed by golden section on [25, 30] m/s to 3e-6 m/s, each with the latest
+ * coasting point on time (r425_on_time), steps of 1 m; *@vc_out, *@xc_out
+ * where it lies.  Along the schedule the energy is flat at the optimum:
+ * 0.1 km/h of cruise speed either side costs 7e-6 of it, 0.2 km/h 2.8e-5. */
+static double r425_optimum(double T_s, double *vc_out, double *xc_out)
+{
+	const double gr = (sqrt(5) - 1) / 2, h = 1;
+	double a = 25, b = 30, c = b - gr * (b - a), d = a + gr * (b - a), Ec, Ed, E;
+	r425_on_time(c, T_s, h, &Ec);
+	r425_on_time(d, T_s, h, &Ed);
+	for (int it = 0; it < 30; it++) {
+		if (Ec < Ed) {
+			b = d;
+			d = c;
+			Ed = Ec;
+			c = b - gr * (b - a);
+			r425_on_time(c, T_s, h, &Ec);
+		} else {
+			a = c;
+			c = d;
+			Ec = Ed;
+			d = a + gr * (b - a);
+			r425_on_time(d, T_s, h, &Ed);
+		}
+	}
+	*vc_out = (a + b) / 2;
+	/* the answer's energy at the step 1/4 m: 1.1e-7 below that at 1 m */
+	*xc_out = r425_on_time(*vc_out, T_s, 0.25, &E);
+	return E;
+}
+
 static void flat_saving(void)
 {
 	struct ts_err e;
@@ -129,15 +343,46 @@ static void flat_saving(void)
 		close_tt(&u);
 		return;
 	}
-	/* 767 s scheduled against the minimum: at least a 10 % supplement */
+	/* 767 s scheduled against the minimum of 696.64 s: 1.10 x 696.64 =
+	 * 766.31 s, so at least a 10 % supplement */
 	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
 	struct ts_eco_section r;
 	CHECK(ts_opt_eco_section(u.sim, u.rt, u.t, 0, 767, &oo, &r, &e) == TS_OK, "flat eco: %s", e.msg);
 	CHECK(767 >= 1.10 * r.minimum_s, "the schedule holds a 10 %% supplement (minimum %.1f s)",
 	      r.minimum_s);
-	/* published field results report 15 to 30 % savings from optimized driving */
-	CHECK(r.energy_eco_J <= 0.90 * r.energy_minimum_J, "saves at least 10 %%: %.1f %%",
-	      100 * (1 - r.energy_eco_J / r.energy_minimum_J));
+	/* the minimum-time run, by the reference at the step 1/8 m (its time
+	 * moves by 7e-5 s from 1/2 m to 1/8 m, its energy by 4e-6 kWh): full
+	 * effort to 30 m/s, W(30) = 2617 + 22.21 x 108 + 0.4886 x 108^2 =
+	 * 10714.7 N held, braking the last 30^2/(2 x 0.9) = 500 m.  The braking's
+	 * electric work in closed form, v = 30 m/s down to 0 at 0.9 m/s2 (ds =
+	 * v dv/b): the 2350 kW limit down to v_k = 23.6107 m/s, where it meets
+	 * F_b = m_eff 0.9 - W(v_k) = 99.53 kN, then F_b:
+	 *   (1/0.9) [2350 kW (30 - v_k) + int_0^v_k F_b v dv] = 13.4027017 kWh.
+	 * The simulator gives 13.40281682 kWh (1.15e-4 kWh, 8.6e-6, more: it
+	 * integrates the braking's electric work in 16 fixed three-point Gauss
+	 * pieces, one of them across that kink), 0.6 of which is credited, so
+	 * its input energy is 9e-7 below the reference's: hence 2e-6. */
+	double T_min, E_min;
+	r425_drive(30, R425_END, 0.125, &T_min, &E_min);
+	CHECK_NEAR(r.minimum_s, T_min, 0, 1e-7, "minimum running time (reference)");
+	CHECK_NEAR(r.energy_minimum_J, E_min, 0, 2e-6, "minimum-time energy (reference)");
+	/* the best drive the eco search can find, cruise and then coast, is the
+	 * reference optimum within the schedule less the search's 0.01 s:
+	 * cruising at 101.154 km/h, coasting from 16.329 km, 64.51373 kWh, a
+	 * saving of 1 - 64.51373/77.27707 = 16.516 %.  Tolerance 1e-6 of the
+	 * energy: the reference's step moves it by 1.1e-7, and 1e-6 allows the
+	 * cruise speed 0.04 km/h off the optimum (COBYLA's tolerance is 1e-5 of
+	 * the 24 m/s range, 0.0009 km/h). */
+	double vc, xc, E_opt = r425_optimum(767 - 0.01, &vc, &xc);
+	printf("# flat eco: reference optimum %.4f km/h, coasting from %.2f m, %.6f kWh; "
+	       "eco %.4f km/h, %.2f m, %.6f kWh; minimum %.6f kWh (reference %.6f)\n", vc * 3.6,
+	       xc, E_opt / 3.6e6, r.eco.cruise_mps * 3.6, r.eco.coast_from_m, r.energy_eco_J / 3.6e6,
+	       r.energy_minimum_J / 3.6e6, E_min / 3.6e6);
+	CHECK(!strcmp(r.eco_method, "nlopt"), "COBYLA's drive is the best (%s)", r.eco_method);
+	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-6, "eco energy: the reference optimum");
+	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 3e-6, 0,
+		   "the saving: the reference's 16.516 %");
+	CHECK_NEAR(r.eco.cruise_mps, vc, 0.2 / 3.6, 0, "cruising within 0.2 km/h of the optimum");
 	CHECK(r.eco_s <= 767 && r.eco_s >= 766, "arrives within 1 s of the schedule: %.3f s", r.eco_s);
 	close_tt(&u);
 }
