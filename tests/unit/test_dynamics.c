@@ -190,7 +190,11 @@ static void test_course_run(void)
 		/* the first sample on the line: the front wheelset at 0, the head at
 		 * 25.2 m, reached under 200 kN against 2500 + 50 v + 10 v^2 N (loco and
 		 * coach, tests/data/stock) with m_eff = 100 t 1.05 + 36 t 1.04 =
-		 * 142.44 t: s(v) in closed form (DESIGN.md), inverted by bisection;
+		 * 142.44 t: s(v) in closed form, inverted by bisection.  With p > 0 > q
+		 * the roots of C v^2 + B v + A - F = 0, m_eff v dv/ds = F - A - B v -
+		 * C v^2 = C (p - v)(v - q) and v/((p - v)(v - q)) = (p/(p - v) +
+		 * q/(v - q))/(p - q) give
+		 *   s(v) = m_eff/(C (p - q)) (-p ln((p - v)/p) + q ln((v - q)/(-q)));
 		 * sampled within a step of 1/(32 f) s at about 1.4 m/s2 */
 		double mef = 142.44e3, Ad = 2500, Bd = 50, Cd = 10, F = 200e3;
 		double disc = sqrt(Bd * Bd - 4 * Cd * (Ad - F));

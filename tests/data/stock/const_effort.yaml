@@ -1,5 +1,7 @@
 # Test vehicle for the closed form of acceleration under constant effort
-# against Davis resistance (DESIGN.md): a constant 200 kN at every speed
+# against Davis resistance (the time and distance to V in closed form from the
+# roots of C v^2 + B v + A - F = 0: tests/unit/test_sim.c, closed_form_effort):
+# a constant 200 kN at every speed
 # (no power or adhesion limit) against W = 2000 N + 40 N s/m v + 8 N s2/m2 v^2.
 id: const_effort
 name: Constant-effort test locomotive

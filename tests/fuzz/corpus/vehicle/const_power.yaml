@@ -1,5 +1,6 @@
 # Test vehicle for the closed form of acceleration at constant power without
-# resistance (DESIGN.md): 500 kN up to P/F = 4 m/s, then 2 MW.
+# resistance (t1 = m v1/F, s1 = m v1^2/(2F), t2 = m (V^2 - v1^2)/(2P), s2 = m (V^3 - v1^3)/(3P);
+# tests/unit/test_sim.c, closed_form_power): 500 kN up to P/F = 4 m/s, then 2 MW.
 id: v
 name: Constant-power test locomotive
 kind: locomotive
