@@ -67,7 +67,9 @@ static enum ts_status run_with(struct ts_stock *st, const struct ts_route *r, co
  * [s - L, s] and the train's 120 km/h) and by the braking envelope
  * v^2 <= v_t^2 + 2 b (x_t - s), b = 0.5 m/s2, of every drop (x_t, v_t) of
  * the ceiling ahead and of the next stop.  The time of a step is
- * 2 h/(v_i + v_i+1), exact under a constant acceleration. */
+ * 2 h/(v_i + v_i+1), exact under a constant acceleration; the first piece
+ * from rest is integrated in time (ref_start).  A stall is where the speed
+ * falls to the simulator's stall speed, 0.01 m/s (src/sim.c). */
 struct ref_prof {
 	size_t n;
 	double x[64], val[64]; /* val[k] from x[k] to x[k + 1]; val[0] before x[0] */
