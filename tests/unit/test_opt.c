@@ -113,6 +113,8 @@ static double prof_mean(const struct ref_prof *p, double s, double L, double mid
 	double sum = 0;
 	for (size_t k = 0; k < p->n; k++) {
 		double a = k ? p->x[k] : -INFINITY, b = k + 1 < p->n ? p->x[k + 1] : INFINITY;
+		if (a >= s)
+			break; /* the pieces are in order: none further is under the train */
 		double lo = a > s - L ? a : s - L, hi = b < s ? b : s;
 		if (hi > lo)
 			sum += p->val[k] * (hi - lo);
@@ -309,19 +311,21 @@ static void ref_section(struct ref_run *q, size_t i)
 }
 
 /* The reference's heaviest trailing mass (t) in [lo_t, hi_t], bisected to
- * 1e-5 t in steps of 1/4 m: with no stall in section @i of @route
+ * 1e-4 t (7e-8 of it) in steps of @h: with no stall in section @i of @route
  * (@max_time_s 0), or with the whole run within @max_time_s.  The answer
- * moves by 5e-5 t (demo line, 4e-8 of it) and less than 1e-6 t (long
- * climb) from the step 1/4 m to 1/16 m. */
+ * moves by 1.2e-3 t from the step 1 m to 1/4 m and by 5e-5 t (4e-8 of it)
+ * from 1/4 m to 1/16 m on the demo line, by less than 1e-6 t from 1 m to
+ * 1/16 m on the long climb. */
 static double ref_maxload(const struct ts_route *r, size_t i, double max_time_s, double lo_t,
-			  double hi_t)
+			  double hi_t, double h)
 {
-	for (int it = 0; it < 60 && hi_t - lo_t > 1e-5; it++) {
+	for (int it = 0; it < 60 && hi_t - lo_t > 1e-4; it++) {
 		double mid = (lo_t + hi_t) / 2, T = 0;
 		int ok = 1;
 		for (size_t k = max_time_s > 0 ? 0 : i; ok && k + 1 < r->nstops; k++) {
 			struct ref_run q;
 			ref_setup(&q, r, mid * 1e3);
+			q.h_m = h;
 			ref_section(&q, k);
 			ok = !q.stalled;
 			T += q.time_s;
@@ -700,7 +704,7 @@ int main(void)
 	ts_err_init(&re);
 	struct ts_route *rr = NULL;
 	if (ts_route_load("routes/demo.yaml", &rr, &re) == TS_OK) {
-		m_demo = ref_maxload(rr, 1, 0, 1400, 1600);
+		m_demo = ref_maxload(rr, 1, 0, 1431.98, 1583.00, 0.25);
 		for (size_t i = 0; i < 3; i += 2) {
 			struct ref_run q;
 			ref_setup(&q, rr, 1.01 * m_demo * 1e3);
@@ -709,7 +713,7 @@ int main(void)
 		}
 		ts_route_free(rr);
 	}
-	CHECK(m_demo > 1431.98 && m_demo < 1583.00, "the reference between the hand bounds: %.4f t",
+	CHECK(m_demo > 1431.99 && m_demo < 1582.99, "the reference inside the hand bounds: %.4f t",
 	      m_demo);
 	route_case(st, "routes/demo.yaml", NULL, 0, 0, TS_BIND_STALL, m_demo * (1 - 1e-6),
 		   m_demo * (1 + 1e-6), "demo line");
@@ -721,10 +725,10 @@ int main(void)
 	 * whole run with its braking into the summit stop) bisects the heaviest
 	 * load within 4000 s: 1423.792 t (its balancing speed on the climb is 55.6
 	 * km/h; it enters at 100 km/h and loses speed over several km).
-	 * Tolerance 1e-6: the reference's step moves it by less than 1e-9,
-	 * maxload's tolerance is 4e-7. */
+	 * Tolerance 1e-6: the reference's step (1 m) moves it by less than
+	 * 1e-9, maxload's tolerance is 4e-7. */
 	if (ts_route_load("tests/data/routes/long_climb.yaml", &rr, &re) == TS_OK) {
-		m_climb = ref_maxload(rr, 0, 4000, 1000, 1453.28);
+		m_climb = ref_maxload(rr, 0, 4000, 1000, 1453.28, 1);
 		ts_route_free(rr);
 	}
 	route_case(st, "tests/data/routes/long_climb.yaml", NULL, 0, 4000, TS_BIND_RUNNING_TIME,

@@ -126,6 +126,8 @@ static double prof_mean(const struct ref_prof *p, double s, double L, double mid
 	double sum = 0;
 	for (size_t k = 0; k < p->n; k++) {
 		double a = k ? p->x[k] : -INFINITY, b = k + 1 < p->n ? p->x[k + 1] : INFINITY;
+		if (a >= s)
+			break; /* the pieces are in order: none further is under the train */
 		double lo = a > s - L ? a : s - L, hi = b < s ? b : s;
 		if (hi > lo)
 			sum += p->val[k] * (hi - lo);
