@@ -358,14 +358,15 @@ static void flat_saving(void)
 	 * v dv/b): the 2350 kW limit down to v_k = 23.6107 m/s, where it meets
 	 * F_b = m_eff 0.9 - W(v_k) = 99.53 kN, then F_b:
 	 *   (1/0.9) [2350 kW (30 - v_k) + int_0^v_k F_b v dv] = 13.4027017 kWh.
-	 * The simulator gives 13.40281682 kWh (1.15e-4 kWh, 8.6e-6, more: it
-	 * integrates the braking's electric work in 16 fixed three-point Gauss
-	 * pieces, one of them across that kink), 0.6 of which is credited, so
-	 * its input energy is 9e-7 below the reference's: hence 2e-6. */
+	 * The simulator cuts its braking curves where the electric share changes
+	 * branch and integrates each piece exactly, so it agrees with that; the
+	 * tolerance is the reference's own step error, 4e-6 kWh of 77.3 kWh
+	 * (5e-8), rounded up to 1e-7.  (Its earlier 16 fixed Gauss pieces gave
+	 * 13.40281682 kWh, 8.6e-6 high, and needed 2e-6 here.) */
 	double T_min, E_min;
 	r425_drive(30, R425_END, 0.125, &T_min, &E_min);
 	CHECK_NEAR(r.minimum_s, T_min, 0, 1e-7, "minimum running time (reference)");
-	CHECK_NEAR(r.energy_minimum_J, E_min, 0, 2e-6, "minimum-time energy (reference)");
+	CHECK_NEAR(r.energy_minimum_J, E_min, 0, 1e-7, "minimum-time energy (reference)");
 	/* the best drive the eco search can find, cruise and then coast, is the
 	 * reference optimum within the schedule less the search's 0.01 s:
 	 * cruising at 101.154 km/h, coasting from 16.329 km, 64.51373 kWh, a
