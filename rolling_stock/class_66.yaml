@@ -20,7 +20,7 @@ resistance:
   a_driven: 2.5 permille      # assumed: within Wende 2003 p. 151 range for four-axle diesel locomotives (2.2 to 3.5 permille, as quoted in railtoolkit data); no figure for six-axle units found
   a_carrying: 0 permille      # source: no carrying axles (Co'Co')
   c_per_100kmh2: 3.9 permille # assumed: 5000 N at 100 km/h relative air speed (lower end of Wende 2003 p. 151 "4-achsig, eckige Kopfform" 5000 to 6000 N, as quoted in railtoolkit data) on 129.6 t: 5000 / (129.6 t x 9.81 m/s2)
-  headwind: 15 km/h           # source: headwind allowance of the Wende-form traction-unit formula as used by railtoolkit (shared/ref/railtoolkit/MODEL.md)
+  headwind: 15 km/h           # source: headwind allowance of the Wende-form traction-unit formula as used by railtoolkit (railtoolkit model as src/import.c's header states it)
 traction:
   power: 1850 kW              # source: en.wikipedia 'British Rail Class 66', power at rails 1850 kW (consistent with 260 kN continuous at 25.6 km/h = 1849 kW; older revisions state 2240 kW)
   starting_effort: 409 kN     # source: en.wikipedia 'British Rail Class 66', starting tractive effort 409 kN
@@ -28,4 +28,4 @@ traction:
   energy: diesel              # source: en.wikipedia 'British Rail Class 66', diesel-electric
 adhesion: curtius-kniffler    # assumed: project default for dry rail; no source gives an adhesion law for this locomotive
 braking:
-  deceleration: 0.225 m/s2    # assumed: timetable service deceleration for freight trains, the value TrainRuns.jl uses when none is given (shared/ref/railtoolkit/MODEL.md)
+  deceleration: 0.225 m/s2    # assumed: timetable service deceleration for freight trains, the value TrainRuns.jl uses when none is given (railtoolkit model as src/import.c's header states it)

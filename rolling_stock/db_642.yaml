@@ -2,11 +2,11 @@
 #
 # Converted by hand from railtoolkit/TrainRuns.jl-Tutorials @ e4eba50,
 # data/local_train.yaml (vehicle id DB_BR_642), copy in
-# shared/ref/railtoolkit/local_train.yaml. Licence: ISC, copyright the
+# tests/data/railtoolkit/local_train.yaml. Licence: ISC, copyright the
 # railtoolkit authors (Max Kannenberg, Martin Scheidt); the ISC permission
 # notice applies to the figures taken from that file (see SOURCES.md).
 #
-# Conversion (railtoolkit unit model, see shared/ref/railtoolkit/MODEL.md):
+# Conversion (railtoolkit unit model, see src/import.c's header):
 #   R = g/1000 [ base_resistance m_td + rolling_resistance m_tc
 #                + air_resistance m ((v + 15 km/h)/100 km/h)^2 ]
 #   with m_td = mass_traction, m_tc = mass - mass_traction
@@ -31,7 +31,7 @@ resistance:
   a_driven: 3.0 permille      # source: railtoolkit `base_resistance`, citing Wende 2003 p. 151 f_WL0 (2.5 to 3.5 permille)
   a_carrying: 1.4 permille    # source: railtoolkit `rolling_resistance`, citing Wende 2003 p. 151 f_WW0 (1.2 to 1.6 permille)
   c_per_100kmh2: 3.9 permille # source: railtoolkit `air_resistance`, citing Wende 2003 p. 151 (2200 N + 400 N for a second section = 2600 N on 68 t)
-  headwind: 15 km/h           # source: railtoolkit model, headwind allowance dv = 15 km/h (shared/ref/railtoolkit/MODEL.md)
+  headwind: 15 km/h           # source: railtoolkit model, headwind allowance dv = 15 km/h (railtoolkit model as src/import.c's header states it)
 traction:
   # no `power`: the tractive-effort table (at the wheel) already holds the power limit;
   # the engines are rated 2 x 275 kW (source: de.wikipedia 'Siemens Desiro Classic', Dauerleistung)

@@ -30,4 +30,4 @@ resistance:
   a: 1.9 permille             # source: Sauthoff formula for coach trains, constant term 1.9 (see caveat at top)
   b_per_100kmh: 0.24 permille # source: de.wikipedia 'Sauthoff-Formel', running-resistance coefficient 0.0024 per km/h for four-axle coaches
   c_per_100kmh2: 2.10 permille # source: Sauthoff formula, 0.0048 (n + 2.7) f (v + dv)^2 / m with f = 1.45 m2 (de.wikipedia 'Sauthoff-Formel'), evaluated for n = 10 coaches of 42 t (see top and caveat)
-  headwind: 15 km/h           # source: headwind allowance dv = 15 km/h of the passenger-coach formula as used by railtoolkit (shared/ref/railtoolkit/MODEL.md)
+  headwind: 15 km/h           # source: headwind allowance dv = 15 km/h of the passenger-coach formula as used by railtoolkit (railtoolkit model as src/import.c's header states it)

@@ -5,7 +5,7 @@
 # longdistance.yaml (vehicle id DABpza68, commit 191d19d), licence ISC,
 # copyright 2022 Max Kannenberg, Martin Scheidt; see SOURCES.md.
 #
-# Conversion (railtoolkit passenger-wagon model, shared/ref/railtoolkit/MODEL.md):
+# Conversion (railtoolkit passenger-wagon model, src/import.c's header):
 #   R = g/1000 m_full [ base_resistance + rolling_resistance (v/100)
 #                       + air_resistance ((v + 15)/100)^2 ],  m_full = mass + load_limit
 #   -> form: sauthoff, a = base_resistance, b_per_100kmh = rolling_resistance,
@@ -25,4 +25,4 @@ resistance:
   a: 2.0 permille             # source: railtoolkit `base_resistance`, citing Wende 2003 p. 153 "Doppelstockgliederzüge"
   b_per_100kmh: 0.715 permille # source: railtoolkit `rolling_resistance`, citing Wende 2003 p. 153 "Doppelstockgliederzüge"
   c_per_100kmh2: 3.64 permille # source: railtoolkit `air_resistance`, citing Wende 2003 p. 153 "Doppelstockgliederzüge"
-  headwind: 15 km/h           # source: railtoolkit passenger model, dv = 15 km/h (shared/ref/railtoolkit/MODEL.md)
+  headwind: 15 km/h           # source: railtoolkit passenger model, dv = 15 km/h (railtoolkit model as src/import.c's header states it)

@@ -3,10 +3,10 @@
 #
 # Converted by hand from railtoolkit/TrainRuns.jl-Tutorials @ e4eba50,
 # data/freight_train.yaml (vehicle id DB_V90), copy in
-# shared/ref/railtoolkit/freight_train.yaml. Licence: ISC, copyright the
+# tests/data/railtoolkit/freight_train.yaml. Licence: ISC, copyright the
 # railtoolkit authors (Max Kannenberg, Martin Scheidt); see SOURCES.md.
 #
-# Conversion (railtoolkit unit model, see shared/ref/railtoolkit/MODEL.md):
+# Conversion (railtoolkit unit model, see src/import.c's header):
 #   R = g/1000 [ base_resistance m_td + rolling_resistance m_tc
 #                + air_resistance m ((v + 15 km/h)/100 km/h)^2 ],
 #   m_td = mass_traction = 80 t = mass, so m_tc = 0
@@ -33,7 +33,7 @@ resistance:
   # data/vehicles/vehicle_freight.yaml gave F_Rt2 = 7500 N for the same locomotive
   # (Wende 2003 p. 151, centre cab, 5000 to 10000 N), which would be about 9.6 permille of 80 t.
   c_per_100kmh2: 0.01 permille
-  headwind: 15 km/h           # source: railtoolkit model, headwind allowance dv = 15 km/h (shared/ref/railtoolkit/MODEL.md)
+  headwind: 15 km/h           # source: railtoolkit model, headwind allowance dv = 15 km/h (railtoolkit model as src/import.c's header states it)
 traction:
   # no `power`: the tractive-effort table (at the wheel) already holds the power limit;
   # de.wikipedia gives 800 kW installed and 639 kW at the gearbox output (Traktionsleistung)
@@ -125,6 +125,6 @@ traction:
 adhesion: curtius-kniffler    # assumed: project default for dry rail; no source gives an adhesion law for this locomotive
 braking:
   # assumed: the railtoolkit file gives no a_braking, so TrainRuns.jl uses its freight-train
-  # default 0.225 m/s2 (shared/ref/railtoolkit/MODEL.md); kept for comparable runs. The older
+  # default 0.225 m/s2 (railtoolkit model as src/import.c's header states it); kept for comparable runs. The older
   # TrainRuns.jl file data/vehicles/vehicle_freight.yaml gave 0.4124 m/s2 (FBS) for V 90 + 10 Facs 124.
   deceleration: 0.225 m/s2

@@ -9,7 +9,7 @@ axles: 4                      # source: Wikipedia 'NSB El 18' (Bo'Bo')
 driven_axles: 4               # source: Wikipedia 'NSB El 18' (Bo'Bo': all axles driven)
 length: 18.5 m                # source: Wikipedia 'NSB El 18' (18.5 m over buffers)
 max_speed: 200 km/h           # source: Wikipedia 'NSB El 18' (design speed 200 km/h)
-rotating_mass_factor: 1.09    # assumed: usual value for an electric locomotive (DESIGN: 1.03 to 1.10; Hansen/Pachl 2014 p. 71 give 1.09 for traction units); no load, so the same on the tare
+rotating_mass_factor: 1.09    # assumed: usual value for an electric locomotive (Hansen/Pachl 2014 p. 71 give 1.09 for traction units); no load, so the same on the tare
 resistance:                   # source: seed 7.3, w = 2.2 + 3 (v/100)^2 permille, v in km/h
   form: specific
   a: 2.2 permille
@@ -22,7 +22,7 @@ traction:
 adhesion: curtius-kniffler    # source: seed 7.3.2, Curtius-Kniffler for dry rail
 auxiliary_power: 50 kW        # assumed: locomotive auxiliaries (cooling, compressors)
 braking:
-  deceleration: 0.5 m/s2      # assumed: the DESIGN sketch's service deceleration for timetabling
+  deceleration: 0.5 m/s2      # assumed: a usual service deceleration for timetabling passenger trains
 regenerative_braking:
   force: 150 kN               # assumed: electric braking force of the same order as the effort at speed
   power: 5 MW                 # assumed

@@ -3,10 +3,10 @@
 #
 # Converted by hand from railtoolkit/TrainRuns.jl-Tutorials @ e4eba50,
 # data/freight_train.yaml (vehicle id Facs124), copy in
-# shared/ref/railtoolkit/freight_train.yaml. Licence: ISC, copyright the
+# tests/data/railtoolkit/freight_train.yaml. Licence: ISC, copyright the
 # railtoolkit authors (Max Kannenberg, Martin Scheidt); see SOURCES.md.
 #
-# Conversion (railtoolkit freight-wagon model, see shared/ref/railtoolkit/MODEL.md):
+# Conversion (railtoolkit freight-wagon model, see src/import.c's header):
 #   R = g/1000 m_full [ base_resistance + air_resistance (v/100 km/h)^2 ],
 #   m_full = mass + load_limit
 #   -> form: strahl, a = base_resistance, c_per_100kmh2 = air_resistance,
@@ -25,4 +25,4 @@ resistance:
   form: strahl
   a: 1.4 permille             # source: railtoolkit `base_resistance`, citing Hansen/Pachl 2014 p. 71 for roller bearings
   c_per_100kmh2: 3.9 permille # source: railtoolkit `air_resistance`, citing Hansen/Pachl 2014 p. 71 for full train loads of coal or ore (adapted to the formula)
-  headwind: 0 km/h            # source: railtoolkit freight-wagon model has no headwind allowance (shared/ref/railtoolkit/MODEL.md)
+  headwind: 0 km/h            # source: railtoolkit freight-wagon model has no headwind allowance (railtoolkit model as src/import.c's header states it)

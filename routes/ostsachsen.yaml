@@ -1,5 +1,5 @@
 # Real line in East Saxony, converted from railtoolkit/TrainRuns.jl-Tutorials
-# @ e4eba50, data/realworld_path.yaml (copy in shared/ref/railtoolkit/), licence ISC,
+# @ e4eba50, data/realworld_path.yaml (copy in tests/data/railtoolkit/), licence ISC,
 # copyright the railtoolkit authors; the data come from the railML example
 # set "Ostsachsen_V220" (East Saxony railway network by FBS,
 # https://www.railml.org/en/user/exampledata.html).

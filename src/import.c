@@ -5,8 +5,8 @@
  * trainsim YAML, which the ordinary readers then read: `trainsim convert`
  * prints the same text, so a converted file runs exactly as the original.
  *
- * The TrainRuns model, as the railtoolkit files imply it (MODEL.md of the
- * reference data): a traction unit's resistance
+ * The TrainRuns model, as the railtoolkit files imply it (the railtoolkit
+ * schema and TrainRuns.jl's formulas): a traction unit's resistance
  *   g/1000 [f_Rtd0 m_td + f_Rtc0 m_tc + f_Rt2 m_empty ((v + 15)/100)^2]
  * on its empty masses (the `wende` form on the empty weight); freight wagons
  *   g/1000 m_full [f_Rw0 + f_Rw2 (v/100)^2]              (Strahl, no headwind)

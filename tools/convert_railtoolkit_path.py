@@ -21,7 +21,7 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_SRC = os.path.join(HERE, "..", "..", "shared", "ref", "railtoolkit",
+DEFAULT_SRC = os.path.join(HERE, "..", "tests", "data", "railtoolkit",
                            "realworld_path.yaml")
 DEFAULT_OUT = os.path.join(HERE, "..", "routes")
 DEFAULT_NAME = "ostsachsen"
@@ -132,7 +132,7 @@ def main(argv):
 
     y = []
     y.append("# Real line in East Saxony, converted from railtoolkit/TrainRuns.jl-Tutorials")
-    y.append("# @ e4eba50, data/%s (copy in shared/ref/railtoolkit/), licence ISC," % srcname)
+    y.append("# @ e4eba50, data/%s (copy in tests/data/railtoolkit/), licence ISC," % srcname)
     y.append("# copyright the railtoolkit authors; the data come from the railML example")
     y.append("# set \"Ostsachsen_V220\" (East Saxony railway network by FBS,")
     y.append("# https://www.railml.org/en/user/exampledata.html).")
