@@ -12,6 +12,9 @@
 
 static int check_passed, check_failed;
 
+/* Every failure goes through CHECK (a helper that cannot go on writes
+ * CHECK(0, ...)), so RESULT counts each "FAIL" line; tests/run.sh counts
+ * stray "FAIL" lines too, and fails a binary that ends without RESULT. */
 #define CHECK(cond, ...)                                                       \
 	do {                                                                   \
 		if (cond) {                                                    \

@@ -12,8 +12,9 @@ static struct ts_train *train(struct ts_stock *st, const char *spec)
 	struct ts_err e;
 	ts_err_init(&e);
 	struct ts_train *t = NULL;
-	if (ts_train_build(st, spec, &t, &e))
-		printf("FAIL train %s: %s\n", spec, e.msg);
+	enum ts_status rc = ts_train_build(st, spec, &t, &e);
+	/* a train that does not build fails here, counted (its checks are skipped) */
+	CHECK(rc == TS_OK && t, "train %s: %s", spec, e.msg);
 	return t;
 }
 

@@ -952,8 +952,8 @@ int main(void)
 	check_traps();
 	snprintf(dir, sizeof dir, "/tmp/trainsim_plot_XXXXXX");
 	if (!mkdtemp(dir)) {
-		printf("FAIL cannot make a scratch directory: %s\n", strerror(errno));
-		return 1;
+		CHECK(0, "cannot make a scratch directory: %s", strerror(errno));
+		return check_done("plot");
 	}
 	struct ts_stock *st = ts_stock_open("rolling_stock");
 	xml_checker_checks();

@@ -275,8 +275,8 @@ int main(void)
 	umask(022);
 	snprintf(dir, sizeof dir, "/tmp/trainsim_write_XXXXXX");
 	if (!mkdtemp(dir)) {
-		printf("FAIL cannot make a scratch directory: %s\n", strerror(errno));
-		return 1;
+		CHECK(0, "cannot make a scratch directory: %s", strerror(errno));
+		return check_done("write");
 	}
 	ts_tmp_table_init(&tmps);
 	file_checks();
