@@ -84,8 +84,10 @@ run: deps
 # `make test` runs every test twice: plainly, with the golden cases under
 # valgrind (a memory error or a definite leak fails them) and a short fuzz
 # run of every reader, then the same unit and golden tests built with ASan
-# and UBSan (build/san/); its last line adds both up.  With SANITIZE=... it
-# runs only the sanitizer build of the tests.
+# and UBSan (build/san/), less the runner's self-test (it tests no build);
+# its closing lines add both up, each kind apart (tests/summary.awk), the
+# last "N passed, N failed".  With SANITIZE=... it runs only the sanitizer
+# build of the tests.
 SAN_DEFAULT := address,undefined
 test: deps
 	@$(MAKE) --no-print-directory all $(UNIT_BIN)
@@ -96,11 +98,10 @@ ifeq ($(SANITIZE),)
 		[ $$rc -eq 0 ] || { echo "the plain tests failed (log: $(BUILD)/test-plain.log)"; exit 1; }
 	@echo "# the same tests under ASan and UBSan ($(SAN_DEFAULT)), in build/san/"
 	@$(MAKE) --no-print-directory SANITIZE=$(SAN_DEFAULT) all tests-bin >/dev/null
-	@sh tests/run.sh build/san "$(SAN_DEFAULT)" >build/san/test-san.log 2>&1; rc=$$?; \
+	@TS_SELFTEST=0 sh tests/run.sh build/san "$(SAN_DEFAULT)" >build/san/test-san.log 2>&1; rc=$$?; \
 		sed 's/^/# san: /' build/san/test-san.log | grep -v '^# san: # unit' ; \
 		[ $$rc -eq 0 ] || { echo "the sanitizer tests failed (log: build/san/test-san.log)"; exit 1; }
-	@tail -n 1 $(BUILD)/test-plain.log build/san/test-san.log | \
-		awk '/passed,/ {p += $$1; f += $$3} END {print p " passed, " f " failed"; exit f > 0}'
+	@awk -f tests/summary.awk $(BUILD)/test-plain.log build/san/test-san.log
 else
 	sh tests/run.sh $(BUILD) "$(SANITIZE)"
 endif

@@ -1,0 +1,3 @@
+#!/bin/sh
+# exits 0 without a word
+exit 0
