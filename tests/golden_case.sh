@@ -42,9 +42,6 @@ else
 fi
 rc=$?
 secs=$(($(date +%s) - t0))
-# a number as JSON writes it, and one as a keys file may
-json_num='^-?(0|[1-9][0-9]*)([.][0-9]+)?([eE][-+]?[0-9]+)?$'
-want_num='^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$'
 ok=1
 why=""
 if { [ "$rc" = 124 ] || [ "$rc" = 137 ]; } && [ "$secs" -ge "$LIMIT" ]; then
@@ -69,41 +66,62 @@ if [ $ok = 1 ] && [ -f "$d/stdout" ]; then
 	"$NUMDIFF" "$tmp/stdout" "$d/stdout" $tol 2>"$tmp/nd" || { ok=0; why=$(cat "$tmp/nd"); }
 fi
 if [ $ok = 1 ] && [ -f "$d/keys" ]; then
-	msg=$(sed 's/#.*//' "$d/keys" | while read -r key rest; do
-		[ -n "$key" ] || continue
-		case "$rest" in
-		\"*) want=$(printf '%s' "$rest" | sed 's/[[:space:]]*$//'); atol= ;;
-		*)
-			# shellcheck disable=SC2086
-			set -- $rest
-			want=${1:-}; atol=${2:-}
-			if [ $# -gt 2 ] || [ -z "$want" ]; then
-				echo "keys: '$key $rest' is not KEY WANT [ATOL]"
-				continue
-			fi
-			;;
-		esac
-		got=$(sed -n "s/^ *\"$key\": \(.*[^,]\),\{0,1\}\$/\1/p" "$tmp/stdout" | head -n 1)
-		if ! grep -q "^ *\"$key\": " "$tmp/stdout"; then
-			echo "$key is missing, want $want${atol:+ +- $atol}"
-			continue
-		fi
-		case "$want" in
-		\"*|true|false|null) [ "$got" = "$want" ] || echo "$key is $got, want $want" ;;
-		*)
-			if ! printf '%s\n' "$want" | grep -Eq "$want_num" ||
-				! printf '%s\n' "${atol:-0}" | grep -Eq "$want_num"; then
-				echo "keys: '$key $rest': WANT and ATOL must be numbers"
-			elif ! printf '%s\n' "$got" | grep -Eq "$json_num"; then
-				echo "$key is $got, not a number, want $want +- ${atol:-0}"
-			else
-				awk -v g="$got" -v w="$want" -v t="${atol:-0}" \
-					'BEGIN { d = g - w; if (d > t + 0 || -d > t + 0) exit 1 }' ||
-					echo "$key is $got, want $want +- ${atol:-0}"
-			fi
-			;;
-		esac
-	done)
+	# one awk for the whole file: the output's first "KEY": VALUE of each
+	# key, then each line of keys against it
+	msg=$(awk '
+	FILENAME == ARGV[1] {
+		if (match($0, /^ *"[^"]*": /)) {
+			k = substr($0, 1, RLENGTH - 2)
+			sub(/^ *"/, "", k)
+			sub(/"$/, "", k)
+			v = substr($0, RLENGTH + 1)
+			sub(/,$/, "", v)
+			if (v != "" && !(k in got))
+				got[k] = v
+		}
+		next
+	}
+	{ sub(/#.*/, "") }
+	NF == 0 { next }
+	{
+		key = $1
+		rest = $0
+		sub(/^[ \t]*[^ \t]+[ \t]*/, "", rest)
+		sub(/[ \t]+$/, "", rest)
+		if (rest ~ /^"/) {
+			want = rest
+			atol = ""
+		} else if (NF == 2 || NF == 3) {
+			want = $2
+			atol = NF == 3 ? $3 : "0"
+		} else {
+			print "keys: \047" key " " rest "\047 is not KEY WANT [ATOL]"
+			next
+		}
+		if (!(key in got)) {
+			print key " is missing, want " want (atol == "" ? "" : " +- " atol)
+			next
+		}
+		g = got[key]
+		if (want ~ /^"/ || want == "true" || want == "false" || want == "null") {
+			if (g != want)
+				print key " is " g ", want " want
+			next
+		}
+		# WANT and ATOL as a keys file may write them; the value as JSON does
+		num = "^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$"
+		if (want !~ num || atol !~ num) {
+			print "keys: \047" key " " rest "\047: WANT and ATOL must be numbers"
+			next
+		}
+		if (g !~ /^-?(0|[1-9][0-9]*)([.][0-9]+)?([eE][-+]?[0-9]+)?$/) {
+			print key " is " g ", not a number, want " want " +- " atol
+			next
+		}
+		dv = (g + 0) - (want + 0)
+		if (dv > atol + 0 || -dv > atol + 0)
+			print key " is " g ", want " want " +- " atol
+	}' "$tmp/stdout" "$d/keys")
 	[ -z "$msg" ] || { ok=0; why=$msg; }
 fi
 if [ $ok = 1 ] && [ -f "$d/post" ]; then
