@@ -314,10 +314,10 @@ static double run_time(const char *route, const char *train, double rtol, int tr
 		o.mass_model = TS_MASS_POINT;   /* TrainRuns' default mass model */
 	}
 	double T = NAN;
-	if (ts_route_load(route, &r, &e) || ts_train_build(st, train, &t, &e) ||
-	    ts_sim_new(r, t, &o, &sim, &e) || ts_sim_run(sim, &res, &e))
-		printf("FAIL %s on %s: %s\n", train, route, e.msg);
-	else
+	int ok = !(ts_route_load(route, &r, &e) || ts_train_build(st, train, &t, &e) ||
+		   ts_sim_new(r, t, &o, &sim, &e) || ts_sim_run(sim, &res, &e));
+	CHECK(ok, "%s on %s: %s", train, route, e.msg);
+	if (ok)
 		T = res.running_time_s;
 	ts_sim_result_release(&res);
 	ts_sim_free(sim);
