@@ -37,7 +37,7 @@
  * change), the ceiling reached, the braking curve met, the effort falling
  * short of the resistance while holding, and the speed falling to a stall.
  * At each event the state is set exactly onto the event and CVODE is
- * re-initialised (CVodeReInit) with the new regime. */
+ * re-initialised (ts_ode_reinit) with the new regime. */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -45,12 +45,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include "internal.h"
-#include "sundials_compat.h"
+#include "ode.h"
 #include "track.h"
 
 enum { Y_S, Y_V, Y_TRAC, Y_BRAKE, Y_ELEC, Y_RES, Y_GRAD, NY };
@@ -152,11 +148,7 @@ struct ts_sim {
 	double kmin_scale;    /* the ceiling scale target_kmin was made for */
 	int end_open;         /* the current section runs through its end */
 
-	SUNContext ctx;
-	void *cv;
-	N_Vector y, tmp;
-	SUNNonlinearSolver nls;
-	char cv_msg[512];
+	struct ts_ode *ode;   /* CVODE on (s - x0, v) */
 	long rhs_evals;
 
 	/* Sections between stops are independent (each starts and ends at
@@ -328,12 +320,10 @@ static double electric_brake(const struct ts_sim *s, double Fb, double v)
 	return fe;
 }
 
-static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
+static int rhs(double t, const double *y, double *dy, void *data)
 {
 	(void)t;
 	struct ts_sim *s = data;
-	const double *y = N_VGetArrayPointer(yv);
-	double *dy = N_VGetArrayPointer(ydot);
 	double v = y[Y_V] > 0 ? y[Y_V] : 0;
 	struct fstate f;
 	forces(s, s->reg, s->x0 + y[Y_S], v, &f);
@@ -440,11 +430,10 @@ static double short_max(struct ts_sim *s, double x, double v, struct shortmax *m
 	return best;
 }
 
-static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *data)
+static int roots(double t, const double *y, double *g, void *data)
 {
 	(void)t;
 	struct ts_sim *s = data;
-	const double *y = N_VGetArrayPointer(yv);
 	double x = s->x0 + y[Y_S], v = y[Y_V];
 	g[G_EVENT] = x - s->next_x;
 	for (int k = G_1; k < NG; k++)
@@ -515,47 +504,31 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *data)
 	return 0;
 }
 
-/* Start CVODE's state at @y (head position and speed), from position 0. */
-static void cv_load(struct ts_sim *s, const double *y)
+/* Restart CVODE at time @t from @y (head position and speed), its
+ * position counted from there. */
+static enum ts_status cv_load(struct ts_sim *s, double t, const double *y, struct ts_err *e)
 {
-	double *z = N_VGetArrayPointer(s->y);
+	double z[NYC] = {0, y[Y_V]};
 	s->x0 = y[Y_S];
-	z[Y_S] = 0;
-	z[Y_V] = y[Y_V];
+	return ts_ode_reinit(s->ode, t, z, e);
 }
 
-/* CVODE's state @v as head position and speed into @y. */
-static void cv_fetch(const struct ts_sim *s, N_Vector v, double *y)
+/* CVODE's state as head position and speed into @y. */
+static void cv_fetch(const struct ts_sim *s, double *y)
 {
-	const double *z = N_VGetArrayPointer(v);
+	const double *z = ts_ode_y(s->ode);
 	y[Y_S] = s->x0 + z[Y_S];
 	y[Y_V] = z[Y_V];
 }
 
 /* ---- setup ---- */
 
-static void cv_error(int code, const char *module, const char *function, char *msg, void *data)
-{
-	(void)code;
-	(void)module;
-	struct ts_sim *s = data;
-	snprintf(s->cv_msg, sizeof s->cv_msg, "%s: %s", function, msg);
-}
-
 static void release_train_data(struct ts_sim *s);
 
 static void cv_release(struct ts_sim *s)
 {
-	if (s->cv)
-		CVodeFree(&s->cv);
-	if (s->nls)
-		SUNNonlinSolFree(s->nls);
-	if (s->y)
-		N_VDestroy(s->y);
-	if (s->tmp)
-		N_VDestroy(s->tmp);
-	if (s->ctx)
-		SUNContext_Free(&s->ctx);
+	ts_ode_free(s->ode);
+	s->ode = NULL;
 }
 
 static void workers_release(struct ts_sim *s)
@@ -653,29 +626,31 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
 		forces(s, TS_REG_BACK, y[Y_S], y[Y_V], &f);
 		if (!(f.a < 0))
 			return cannot_brake(s, &f, y[Y_S], e);
-		cv_load(s, y);
 		int dir[NG] = {-1, 1, -1, -1, 0, 0, 0, 0, 0};
-		if (CVodeReInit(s->cv, t, s->y) || CVodeSetRootDirection(s->cv, dir))
-			return ts_err_set(e, TS_ERR_SOLVER, "CVODE: re-initialisation failed");
-		int flag;
+		enum ts_status st = cv_load(s, t, y, e);
+		if (st || (st = ts_ode_set_root_direction(s->ode, dir, e)))
+			return st;
+		enum ts_ode_stop stop;
 		do {
 			double tr;
-			flag = CVode(s->cv, t + MAX_SEGMENT_TIME_S, s->y, &tr, CV_ONE_STEP);
-			if (flag < 0)
-				return ts_err_set(e, TS_ERR_SOLVER, "CVODE failed on a braking curve: %s",
-						  s->cv_msg[0] ? s->cv_msg : "integration error");
+			st = ts_ode_step(s->ode, t + MAX_SEGMENT_TIME_S, TS_ODE_ONE_STEP, &tr, &stop, NULL);
+			if (!st && stop == TS_ODE_CLOSE_ROOTS)
+				st = TS_ERR_SOLVER;
+			if (st)
+				return ts_err_set(e, st, "CVODE failed on a braking curve: %s",
+						  ts_ode_why(s->ode));
 			t = tr;
-			cv_fetch(s, s->y, y);
-			if (flag != CV_ROOT_RETURN) {
+			cv_fetch(s, y);
+			if (stop != TS_ODE_AT_ROOT) {
 				forces(s, TS_REG_BACK, y[Y_S], y[Y_V], &f);
 				if (!(y[Y_V] > 0)) /* a missed G_2 root: never trace on */
 					return cannot_brake(s, &f, y[Y_S], e);
 				if (curve_push(c, y[Y_S], y[Y_V], -f.a))
 					return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 			}
-		} while (flag != CV_ROOT_RETURN);
+		} while (stop != TS_ODE_AT_ROOT);
 		int info[NG] = {0};
-		CVodeGetRootInfo(s->cv, info);
+		ts_ode_roots_found(s->ode, info);
 		if (info[G_EVENT]) {
 			y[Y_S] = s->back_next;
 			s->back_next = event_before(&s->tk, y[Y_S]);
@@ -891,7 +866,7 @@ static enum ts_status prepare(struct ts_sim *s, const struct ts_train *train, st
 					   s->o.mass_model == TS_MASS_POINT, e);
 	if (!st)
 		st = build_targets(s, e);
-	if (!st && s->force_brake && s->cv)
+	if (!st && s->force_brake && s->ode)
 		st = build_curves(s, e);
 	return st;
 
@@ -977,12 +952,6 @@ void ts_sim_start_check(struct ts_sim *s, struct ts_start_check *out)
  * the root functions, its own context. */
 static enum ts_status cv_setup(struct ts_sim *s, struct ts_err *e)
 {
-	if (TS_SUN_CONTEXT_CREATE(&s->ctx) || !(s->y = N_VNew_Serial(NYC, s->ctx)) ||
-	    !(s->tmp = N_VNew_Serial(NYC, s->ctx)) ||
-	    !(s->cv = CVodeCreate(CV_ADAMS, s->ctx))) {
-		return ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot create the integrator");
-	}
-	N_VConst(0, s->y);
 	/* absolute floors scaled with rtol: the position (counted from the last
 	 * restart, so its relative part starts from 0 there) to rtol of a
 	 * kilometre, the speed to rtol of 1 m/s; fixed floors of 1e-6 m and
@@ -990,33 +959,8 @@ static enum ts_status cv_setup(struct ts_sim *s, struct ts_err *e)
 	 * milliseconds for no accuracy the run time or the energy balance shows
 	 * (demo: run time within 5e-10 of rtol 1e-10, balance 1e-10) */
 	double atol[NYC] = {s->o.rtol * 1e3, s->o.rtol * 1.0};
-	N_Vector av = N_VNew_Serial(NYC, s->ctx);
-	if (!av) {
-		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	}
-	memcpy(N_VGetArrayPointer(av), atol, sizeof atol);
-	int flag = CVodeInit(s->cv, rhs, 0, s->y);
-	if (!flag)
-		flag = CVodeSVtolerances(s->cv, s->o.rtol, av);
-	N_VDestroy(av);
-	if (!flag)
-		flag = CVodeSetUserData(s->cv, s);
-	if (!flag)
-		flag = CVodeRootInit(s->cv, NG, roots);
-	if (!flag && !(s->nls = SUNNonlinSol_FixedPoint(s->y, 0, s->ctx)))
-		flag = -1;
-	if (!flag)
-		flag = CVodeSetNonlinearSolver(s->cv, s->nls);
-	if (!flag)
-		flag = CVodeSetMaxNumSteps(s->cv, 100000);
-#if SUNDIALS_VERSION_MAJOR < 7
-	if (!flag)
-		flag = CVodeSetErrHandlerFn(s->cv, cv_error, s);
-#endif
-	if (flag) {
-		return ts_err_set(e, TS_ERR_SOLVER, "CVODE: setup failed (flag %d)", flag);
-	}
-	return TS_OK;
+	struct ts_ode_spec sp = {NYC, rhs, NG, roots, s, 0, NULL, s->o.rtol, 0, atol, 100000};
+	return ts_ode_new(&sp, &s->ode, e);
 }
 
 /* A worker for parallel sections: @s's read-only data, its own integrator,
@@ -1027,11 +971,7 @@ static struct ts_sim *worker_new(const struct ts_sim *s, struct ts_err *e)
 	if (!w)
 		return NULL;
 	*w = *s;
-	w->ctx = NULL;
-	w->cv = NULL;
-	w->y = w->tmp = NULL;
-	w->nls = NULL;
-	w->cv_msg[0] = '\0';
+	w->ode = NULL;
 	w->nworkers = 0;
 	memset(w->workers, 0, sizeof w->workers);
 	w->target_kmin = malloc((s->ntargets ? s->ntargets : 1) * sizeof *w->target_kmin);
@@ -1437,25 +1377,22 @@ static void kink_piece(struct ts_sim *s, double x, double v)
 static enum ts_status reinit(struct run *u, struct ts_err *e)
 {
 	struct ts_sim *s = u->s;
-	cv_load(s, u->y);
-	int flag = CVodeReInit(s->cv, u->t, s->y);
+	enum ts_status st = cv_load(s, u->t, u->y, e);
 	s->creep = s->reg == TS_REG_ACCEL && u->y[Y_V] < STALL_SPEED_MPS;
 	if (s->reg == TS_REG_ACCEL && s->nkinks)
 		kink_piece(s, u->y[Y_S], u->y[Y_V]);
-	if (!flag && (s->reg == TS_REG_ACCEL || s->reg == TS_REG_COAST)) {
+	if (!st && (s->reg == TS_REG_ACCEL || s->reg == TS_REG_COAST)) {
 		/* creeping: G_3 also upwards, where G_CREEP is disarmed again */
 		int dir[NG] = {1, 1, 1, s->creep ? 0 : -1, 0, 1, -1, -1, -1};
-		flag = CVodeSetRootDirection(s->cv, dir);
-	} else if (!flag) {
+		st = ts_ode_set_root_direction(s->ode, dir, e);
+	} else if (!st) {
 		int dir[NG] = {1, -1, 1, 0, 0, 0, 0, 0, 0};
 		if (s->reg == TS_REG_BRAKE)
 			dir[G_1] = -1;
-		flag = CVodeSetRootDirection(s->cv, dir);
+		st = ts_ode_set_root_direction(s->ode, dir, e);
 	}
 	u->r->reinits++;
-	if (flag)
-		return ts_err_set(e, TS_ERR_SOLVER, "CVODE: re-initialisation failed (flag %d)", flag);
-	return TS_OK;
+	return st;
 }
 
 /* ---- closed-form phases: hold and constant-deceleration braking ---- */
@@ -1829,23 +1766,27 @@ static enum ts_status run_section(struct run *u, size_t i, double t_run0, struct
 			if (s->creep && creep_margin(s, u->y[Y_S]) <= 0)
 				return creep_stall(u, t_run0, e);
 			double tret;
-			int flag = CVode(s->cv, u->t + MAX_SEGMENT_TIME_S, s->y, &tret, CV_ONE_STEP);
-			if (flag == CV_ILL_INPUT && strstr(s->cv_msg, "very near") && recoveries++ < 100) {
-				/* a root function that stays at zero: restart here, where
-				 * CVODE leaves a function that starts at zero inactive */
-				s->cv_msg[0] = '\0';
-				fresh = 1;
-				continue;
+			enum ts_ode_stop stop;
+			st = ts_ode_step(s->ode, u->t + MAX_SEGMENT_TIME_S, TS_ODE_ONE_STEP, &tret, &stop,
+					 NULL);
+			if (!st && stop == TS_ODE_CLOSE_ROOTS) {
+				if (recoveries++ < 100) {
+					/* a root function that stays at zero: restart here, where
+					 * CVODE leaves a function that starts at zero inactive */
+					fresh = 1;
+					continue;
+				}
+				st = TS_ERR_SOLVER;
 			}
-			if (flag < 0) {
+			if (st) {
 				char where[32];
 				km(where, sizeof where, u->y[Y_S]);
-				return ts_err_set(e, TS_ERR_SOLVER, "CVODE failed at %s: %s (flag %d)",
-						  where, s->cv_msg[0] ? s->cv_msg : "integration error", flag);
+				return ts_err_set(e, st, "CVODE failed at %s: %s", where,
+						  ts_ode_why(s->ode));
 			}
 			double t_last = u->t, y_last[NYC] = {u->y[Y_S], u->y[Y_V]};
 			u->t = tret;
-			cv_fetch(s, s->y, u->y);
+			cv_fetch(s, u->y);
 			if (tret > t_last)
 				quadrature(s, t_last, tret, y_last, u->y);
 			if (s->reg == TS_REG_BRAKE && s->cap_decel)
@@ -1858,7 +1799,7 @@ static enum ts_status run_section(struct run *u, size_t i, double t_run0, struct
 						  "train makes no progress at %s (%.3f km/h after %.0f s)",
 						  where, u->y[Y_V] * 3.6, u->t - t0);
 			}
-			if (flag != CV_ROOT_RETURN && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
+			if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
 				/* the event root missed (a root function too small for
 				 * CVODE's sign test): the course would leave its section */
 				char where[32], at[32];
@@ -1867,14 +1808,14 @@ static enum ts_status run_section(struct run *u, size_t i, double t_run0, struct
 				return ts_err_set(e, TS_ERR_SOLVER, "CVODE stepped past the event at %s "
 						  "without finding it (to %s)", at, where);
 			}
-			if (flag != CV_ROOT_RETURN) {
+			if (stop != TS_ODE_AT_ROOT) {
 				if ((st = check_short(u, 0, t_run0, e)))
 					return st;
 				record(u, s->reg, u->t - t_run0);
 				continue;
 			}
 			int info[NG] = {0};
-			CVodeGetRootInfo(s->cv, info);
+			ts_ode_roots_found(s->ode, info);
 			if (s->reg == TS_REG_BRAKE && info[G_1])
 				at_end = 1; /* speed 0: at the stop */
 			if (s->reg == TS_REG_ACCEL && (info[G_MIN] || info[G_ACC] || info[G_MINF]) &&
@@ -2012,7 +1953,6 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	out->r.min_speed_low_mps = out->r.lowest_speed_mps = out->r.crest_speed_mps = INFINITY;
 	out->r.min_speed_short.short_N = -INFINITY;
 	struct run u = {s, &out->r, 0, {0}, 0, 0, moved};
-	s->cv_msg[0] = '\0';
 	s->reg = TS_REG_DWELL;
 	u.y[Y_S] = rt->stops[i].at_m;
 	u.y[Y_V] = v0;
