@@ -15,14 +15,11 @@
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include "internal.h"
-#include "sundials_compat.h"
+#include "ode.h"
 #include "trainsim/dynamics.h"
 
 #define PI 3.14159265358979323846
@@ -379,11 +376,9 @@ static void dyn_eval(struct dyn *q, double t, const double *y, double *acc, doub
 	Q[1] = (mw + m * L1 / (L1 + L2)) * gravity + mw * zwdd[1] - f2;
 }
 
-static int dyn_rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
+static int dyn_rhs(double t, const double *y, double *dy, void *data)
 {
 	struct dyn *q = data;
-	const double *y = N_VGetArrayPointer(yv);
-	double *dy = N_VGetArrayPointer(ydot);
 	double acc[2], Q[2];
 	dyn_eval(q, t, y, acc, Q, 0, NULL, NULL);
 	dy[0] = y[1];
@@ -407,52 +402,15 @@ static void static_loads(const struct ts_suspension *s, enum ts_dof_model model,
 	q[1] = (s->unsprung_mass_kg + s->body_mass_kg * s->L1_m / L) * g;
 }
 
-/* The integrator and what it owns. */
-struct solver {
-	SUNContext ctx;
-	void *cv;
-	N_Vector y;
-	SUNNonlinearSolver nls;
-};
-
-static void solver_free(struct solver *v)
-{
-	if (v->cv)
-		CVodeFree(&v->cv);
-	if (v->nls)
-		SUNNonlinSolFree(v->nls);
-	if (v->y)
-		N_VDestroy(v->y);
-	if (v->ctx)
-		SUNContext_Free(&v->ctx);
-}
-
-/* Create CVODE (Adams with fixed-point iteration: the body's equations are
- * not stiff) for @q with the state @y0 at @t0. */
-static enum ts_status solver_new(struct solver *v, struct dyn *q, int ny, double t0,
+/* The integrator (ode.c: Adams with fixed-point iteration, as the body's
+ * equations are not stiff) for @q with the state @y0 at @t0. */
+static enum ts_status solver_new(struct ts_ode **ode, struct dyn *q, int ny, double t0,
 				 const double *y0, struct ts_err *e)
 {
-	memset(v, 0, sizeof *v);
-	if (TS_SUN_CONTEXT_CREATE(&v->ctx) || !(v->y = N_VNew_Serial(ny, v->ctx)) ||
-	    !(v->cv = CVodeCreate(CV_ADAMS, v->ctx)))
-		return ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot create the integrator");
-	for (int i = 0; i < ny; i++)
-		N_VGetArrayPointer(v->y)[i] = y0[i];
-	int flag = CVodeInit(v->cv, dyn_rhs, t0, v->y);
 	/* z is a few mm: 1e-10 relative, 1e-14 m absolute */
-	if (!flag)
-		flag = CVodeSStolerances(v->cv, 1e-10, 1e-14);
-	if (!flag)
-		flag = CVodeSetUserData(v->cv, q);
-	if (!flag && !(v->nls = SUNNonlinSol_FixedPoint(v->y, 0, v->ctx)))
-		flag = -1;
-	if (!flag)
-		flag = CVodeSetNonlinearSolver(v->cv, v->nls);
-	if (!flag)
-		flag = CVodeSetMaxNumSteps(v->cv, 1000000);
-	if (flag)
-		return ts_err_set(e, TS_ERR_SOLVER, "CVODE: setup failed (flag %d)", flag);
-	return TS_OK;
+	struct ts_ode_spec sp = {(size_t)ny, dyn_rhs, 0, NULL, q, t0, y0, 1e-10, 1e-14, NULL,
+				 1000000};
+	return ts_ode_new(&sp, ode, e);
 }
 
 enum ts_status ts_dyn_respond(const struct ts_suspension *s, enum ts_dof_model model, double g,
@@ -473,17 +431,14 @@ enum ts_status ts_dyn_respond(const struct ts_suspension *s, enum ts_dof_model m
 	wheels(&q, 0, pos, zw, zwd, zwdd, NULL);
 	y0[0] = model == TS_DOF_1 ? zw[0]
 				  : (zw[0] * s->L2_m + zw[1] * s->L1_m) / (s->L1_m + s->L2_m);
-	struct solver sv;
-	enum ts_status st = solver_new(&sv, &q, model == TS_DOF_1 ? 2 : 4, 0, y0, e);
+	struct ts_ode *ode = NULL;
+	enum ts_status st = solver_new(&ode, &q, model == TS_DOF_1 ? 2 : 4, 0, y0, e);
 	if (st)
 		goto done;
 	/* a short wavelength at speed: steps must see every period */
 	double period = ts_zt_feature_m(p) / v;
-	int flag = CVodeSetMaxStep(sv.cv, period / 20);
-	if (flag) {
-		st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: setup failed (flag %d)", flag);
+	if ((st = ts_ode_set_max_step(ode, period / 20, e)))
 		goto done;
-	}
 	double T = distance_m / v;
 	/* sample 64 points a period (or a dip), for the extremes and the amplitude */
 	double dt = period / 64;
@@ -506,12 +461,10 @@ enum ts_status ts_dyn_respond(const struct ts_suspension *s, enum ts_dof_model m
 	double t = 0;
 	for (long k = 1; k <= nsamp; k++) {
 		double tout = (double)k * dt;
-		flag = CVode(sv.cv, tout, sv.y, &t, CV_NORMAL);
-		if (flag < 0) {
-			st = ts_err_set(e, TS_ERR_SOLVER, "CVODE failed at %.3f s (flag %d)", t, flag);
+		enum ts_ode_stop stop;
+		if ((st = ts_ode_step(ode, tout, TS_ODE_TO_TIME, &t, &stop, e)))
 			goto done;
-		}
-		const double *yy = N_VGetArrayPointer(sv.y);
+		const double *yy = ts_ode_y(ode);
 		double acc[2], Q[2];
 		dyn_eval(&q, t, yy, acc, Q, g, NULL, NULL);
 		for (int i = 0; i < nw; i++) {
@@ -540,9 +493,9 @@ enum ts_status ts_dyn_respond(const struct ts_suspension *s, enum ts_dof_model m
 	for (int i = 0; i < nw; i++)
 		if (out->q_max_N[i] / out->q_static_N[i] > out->dynamic_factor)
 			out->dynamic_factor = out->q_max_N[i] / out->q_static_N[i];
-	CVodeGetNumSteps(sv.cv, &out->steps);
+	out->steps = ts_ode_steps(ode);
 done:
-	solver_free(&sv);
+	ts_ode_free(ode);
 	return st;
 }
 
@@ -775,8 +728,8 @@ enum ts_status ts_dyn_course(const struct ts_suspension *s, const struct ts_dyn_
 		y0[2] = (zw[0] - zw[1]) / L;
 		y0[3] = (zwd[0] - zwd[1]) / L;
 	}
-	struct solver sv;
-	enum ts_status st = solver_new(&sv, &q, 2 * nw, t0, y0, e);
+	struct ts_ode *ode = NULL;
+	enum ts_status st = solver_new(&ode, &q, 2 * nw, t0, y0, e);
 	if (st)
 		goto done;
 	struct tally ty = {o, out, first_bin};
@@ -791,17 +744,10 @@ enum ts_status ts_dyn_course(const struct ts_suspension *s, const struct ts_dyn_
 		double ta = rows[k].t_s, tb = rows[k + 1].t_s;
 		if (!(tb > ta))
 			continue;
-		long nst = 0;
-		CVodeGetNumSteps(sv.cv, &nst);
-		out->steps += nst;
-		int flag = CVodeReInit(sv.cv, ta, sv.y);
-		if (!flag)
-			flag = CVodeSetStopTime(sv.cv, tb);
-		if (flag) {
-			st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: restart failed at %.3f s (flag %d)", ta,
-					flag);
+		out->steps += ts_ode_steps(ode);
+		if ((st = ts_ode_reinit(ode, ta, ts_ode_y(ode), e)) ||
+		    (st = ts_ode_set_stop_time(ode, tb, e)))
 			goto done;
-		}
 		double t = ta;
 		while (t < tb && !done) {
 			double s_, v, a;
@@ -810,15 +756,16 @@ enum ts_status ts_dyn_course(const struct ts_suspension *s, const struct ts_dyn_
 			double tout = t + dt;
 			if (tout > tb - 1e-9 * dt)
 				tout = tb;
-			flag = CVodeSetMaxStep(sv.cv, tout - t);
-			if (!flag)
-				flag = CVode(sv.cv, tout, sv.y, &t, CV_NORMAL);
-			if (flag < 0) {
-				st = ts_err_set(e, TS_ERR_SOLVER, "CVODE failed at %.3f s, the head at "
-								  "%.1f m (flag %d)", t, s_, flag);
+			enum ts_ode_stop stop;
+			st = ts_ode_set_max_step(ode, tout - t, NULL);
+			if (!st)
+				st = ts_ode_step(ode, tout, TS_ODE_TO_TIME, &t, &stop, NULL);
+			if (st) {
+				st = ts_err_set(e, st, "CVODE failed at %.3f s, the head at %.1f m: %s", t,
+						s_, ts_ode_why(ode));
 				goto done;
 			}
-			const double *yy = N_VGetArrayPointer(sv.y);
+			const double *yy = ts_ode_y(ode);
 			double acc[2], Q[2];
 			dyn_eval(&q, t, yy, acc, Q, o->g, pos, head);
 			nsamp++;
@@ -853,11 +800,9 @@ enum ts_status ts_dyn_course(const struct ts_suspension *s, const struct ts_dyn_
 				done = 1;
 		}
 	}
-	long nst = 0;
-	CVodeGetNumSteps(sv.cv, &nst);
-	out->steps += nst;
+	out->steps += ts_ode_steps(ode);
 	out->samples = nsamp;
 done:
-	solver_free(&sv);
+	ts_ode_free(ode);
 	return st;
 }
