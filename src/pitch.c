@@ -83,12 +83,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include "internal.h"
-#include "sundials_compat.h"
+#include "ode.h"
 #include "trainsim/pitch.h"
 
 #define PI 3.14159265358979323846
@@ -406,7 +402,6 @@ struct body {
 	double m, J, Jr, h, kt2, g;
 	double qs[2];
 	const struct ts_pitch_segment *sg;
-	char msg[512];
 };
 
 /* State layout: 3-DOF (x, z, chi, x', z', chi'), rigid (z, chi, z', chi'). */
@@ -505,11 +500,9 @@ static void evaluate(const struct body *b, double t, const double *y, struct eva
 	o->dchi = chid;
 }
 
-static int body_rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
+static int body_rhs(double t, const double *y, double *dy, void *data)
 {
 	const struct body *b = data;
-	const double *y = N_VGetArrayPointer(yv);
-	double *dy = N_VGetArrayPointer(ydot);
 	struct eval ev;
 	evaluate(b, t, y, &ev);
 	int n = b->rigid ? 2 : 3;
@@ -544,19 +537,19 @@ static void root_values(const struct eval *ev, double *g)
 /* The zero of function @i in [ta, tb] (values ga, gb of opposite signs) on
  * CVODE's interpolant of the last step (Illinois false position), and the
  * state there in @ev. */
-static void locate(struct body *b, void *cv, N_Vector tmp, int i, double ta, double ga,
-		   double tb, double gb, struct eval *ev, double *troot)
+static void locate(struct body *b, struct ts_ode *ode, int i, double ta, double ga, double tb,
+		   double gb, struct eval *ev, double *troot)
 {
-	double g[NROOTS];
+	double g[NROOTS], y[6];
 	int side = 0;
 	double t = tb;
 	for (int it = 0; it < 100 && tb - ta > 4e-16 * fmax(1, fabs(tb)); it++) {
 		t = (ta * gb - tb * ga) / (gb - ga);
 		if (!(t > ta && t < tb))
 			t = (ta + tb) / 2;
-		if (CVodeGetDky(cv, t, 0, tmp))
+		if (ts_ode_interpolate(ode, t, y, NULL))
 			break;
-		evaluate(b, t, N_VGetArrayPointer(tmp), ev);
+		evaluate(b, t, y, ev);
 		root_values(ev, g);
 		if (g[i] == 0)
 			break;
@@ -574,20 +567,10 @@ static void locate(struct body *b, void *cv, N_Vector tmp, int i, double ta, dou
 			side = 1;
 		}
 	}
-	if (!CVodeGetDky(cv, t, 0, tmp))
-		evaluate(b, t, N_VGetArrayPointer(tmp), ev);
+	if (!ts_ode_interpolate(ode, t, y, NULL))
+		evaluate(b, t, y, ev);
 	*troot = t;
 }
-
-#if SUNDIALS_VERSION_MAJOR < 7
-static void body_error(int code, const char *module, const char *function, char *msg, void *data)
-{
-	(void)code;
-	(void)module;
-	struct body *b = data;
-	snprintf(b->msg, sizeof b->msg, "%s: %s", function, msg);
-}
-#endif
 
 static void note(struct ts_pitch_extreme *x, int bigger, double value, int wheelset,
 		 const struct eval *ev, double t)
@@ -663,46 +646,22 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 	double lever = b.h / (s->L1_m + s->L2_m);
 	int n = b.rigid ? 2 : 3, ny = 2 * n, iz = b.rigid ? 0 : 1;
 
-	SUNContext ctx = NULL;
-	void *cv = NULL;
-	N_Vector y = NULL, tmp = NULL;
-	SUNNonlinearSolver nls = NULL;
-	if (TS_SUN_CONTEXT_CREATE(&ctx) || !(y = N_VNew_Serial(ny, ctx)) ||
-	    !(tmp = N_VNew_Serial(ny, ctx)) ||
-	    !(cv = CVodeCreate(CV_ADAMS, ctx))) {
-		st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot create the integrator");
-		goto done;
-	}
-	double *yy = N_VGetArrayPointer(y);
-	N_VConst(0, y);
 	/* at rest on the wheelsets where the history starts (no spring deflected) */
+	double y0[6] = {0, 0, 0, 0, 0, 0};
 	if (p) {
 		double s0 = h->seg[0].s0_m, L = s->L1_m + s->L2_m;
 		double z1 = ts_zt(p, s0, 0), z2 = ts_zt(p, s0 - L, 0);
-		yy[iz] = (z1 * s->L2_m + z2 * s->L1_m) / L;
-		yy[iz + 1] = (z1 - z2) / L;
+		y0[iz] = (z1 * s->L2_m + z2 * s->L1_m) / L;
+		y0[iz + 1] = (z1 - z2) / L;
 		if (!b.rigid)
-			yy[0] = -b.h * yy[iz + 1];
+			y0[0] = -b.h * y0[iz + 1];
 	}
-	int flag = CVodeInit(cv, body_rhs, h->seg[0].t0_s, y);
-	if (!flag)
-		flag = CVodeSStolerances(cv, rtol, ATOL);
-	if (!flag)
-		flag = CVodeSetUserData(cv, &b);
-	if (!flag && !(nls = SUNNonlinSol_FixedPoint(y, 0, ctx)))
-		flag = -1;
-	if (!flag)
-		flag = CVodeSetNonlinearSolver(cv, nls);
-	if (!flag)
-		flag = CVodeSetMaxNumSteps(cv, 1000000);
-#if SUNDIALS_VERSION_MAJOR < 7
-	if (!flag)
-		flag = CVodeSetErrHandlerFn(cv, body_error, &b);
-#endif
-	if (flag) {
-		st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: setup failed (flag %d)", flag);
+	struct ts_ode *ode = NULL;
+	struct ts_ode_spec sp = {(size_t)ny, body_rhs, 0, NULL, &b, h->seg[0].t0_s, y0, rtol, ATOL,
+				 NULL, 1000000};
+	if ((st = ts_ode_new(&sp, &ode, e)))
 		goto done;
-	}
+	const double *yy = ts_ode_y(ode);
 	for (int k = 0; k < 3; k++) {
 		out->phase[k].min_load.value = INFINITY;
 		out->phase[k].max_load.value = -INFINITY;
@@ -718,23 +677,18 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 		if (!(sg->t1_s > sg->t0_s))
 			continue;
 		t = sg->t0_s;
-		if (CVodeReInit(cv, t, y) || CVodeSetStopTime(cv, sg->t1_s)) {
-			st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot restart at %.3f s", t);
+		if ((st = ts_ode_reinit(ode, t, yy, e)) || (st = ts_ode_set_stop_time(ode, sg->t1_s, e)))
 			goto done;
-		}
 		evaluate(&b, t, yy, &ev);
 		observe(out, &last, &ev, t, lever, trace);
 		root_values(&ev, gprev);
 		long ns = 0;
 		while (t < sg->t1_s) {
 			double tret;
-			flag = CVode(cv, sg->t1_s, y, &tret, CV_ONE_STEP);
-			if (flag < 0) {
-				st = ts_err_set(e, TS_ERR_SOLVER, "CVODE failed at %.3f s: %s (flag %d)", t,
-						b.msg[0] ? b.msg : "integration error", flag);
+			enum ts_ode_stop stop;
+			if ((st = ts_ode_step(ode, sg->t1_s, TS_ODE_ONE_STEP, &tret, &stop, e)))
 				goto done;
-			}
-			CVodeGetNumSteps(cv, &ns);
+			ns = ts_ode_steps(ode);
 			if (out->steps + ns > MAX_STEPS_TOTAL) {
 				st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: more than %ld steps for the body "
 								  "(at %.3f s)", MAX_STEPS_TOTAL, tret);
@@ -747,7 +701,7 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 				double th = fmax(root_floor[i], ROOT_REL * gmax[i]);
 				if (gprev[i] * gnow[i] < 0 && fmax(fabs(gprev[i]), fabs(gnow[i])) > th) {
 					double tr;
-					locate(&b, cv, tmp, i, t, gprev[i], tret, gnow[i], &er, &tr);
+					locate(&b, ode, i, t, gprev[i], tret, gnow[i], &er, &tr);
 					observe(out, &last, &er, tr, lever, NULL);
 					out->roots++;
 				}
@@ -771,16 +725,7 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 	out->final.transfer_N = ev.transfer;
 	out->final_acc_z_mps2 = ev.acc[1];
 done:
-	if (cv)
-		CVodeFree(&cv);
-	if (nls)
-		SUNNonlinSolFree(nls);
-	if (y)
-		N_VDestroy(y);
-	if (tmp)
-		N_VDestroy(tmp);
-	if (ctx)
-		SUNContext_Free(&ctx);
+	ts_ode_free(ode);
 	return st;
 }
 
