@@ -116,6 +116,12 @@ enum ts_status ts_y_expect(const struct ts_ydoc *d, const struct ts_ynode *n, co
 			   enum ts_ykind kind, struct ts_err *e);
 
 
+/* --- the pitch model (pitch_static.c, pitch.c) --- */
+
+/** TS_ERR_INPUT unless @s gives the body's mass and pitch inertia, a
+ * wheelbase and both spring stiffnesses. */
+enum ts_status ts_pitch_need_suspension(const struct ts_suspension *s, struct ts_err *e);
+
 /* --- other tools' formats (import.c) --- */
 
 enum ts_format {

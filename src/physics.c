@@ -14,7 +14,8 @@
  *   gradient             w_g = s   (or 1000 sin(atan(s/1000)))
  *   total                W = (w_train + w_c + w_g)/1000 M g
  *   traction, per unit   F_max = min(TE(v), P/v, mu(v) g M_adh)
- *                        (load transfer on: mu g M_adh times ts_pitch_adhesion_factor)
+ *                        (load transfer on: mu g M_adh times
+ *                        ts_pitch_adhesion_factor, pitch_static.c)
  *   adhesion (v km/h)    Curtius-Kniffler 0.161 + 7.5/(v + 44)
  *                        the chapter's    0.139 + 4.48/(v + 34.2)
  *                        (section 7.3.2 heads it "UIC" but cites no UIC leaflet)
@@ -24,7 +25,7 @@
 #include <string.h>
 
 #include "trainsim/physics.h"
-#include "trainsim/pitch.h"
+#include "trainsim/pitch_static.h"
 
 double ts_phys_curve_permille(double radius_m, enum ts_curve_model m)
 {

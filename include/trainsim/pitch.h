@@ -2,7 +2,8 @@
  * (Assignment 2): longitudinal x, vertical z and pitch chi of a vehicle body
  * on its suspension and traction rods, under the tractive and braking force
  * of a run; the wheel-load transfer between its two wheelsets, and the
- * adhesion limit of the most unloaded one (`run --load-transfer`). */
+ * adhesion limit of the most unloaded one (`run --load-transfer`; the
+ * closed-form statics, which need no solver, in pitch_static.h). */
 #ifndef TRAINSIM_PITCH_H
 #define TRAINSIM_PITCH_H
 
@@ -11,6 +12,7 @@
 #include "trainsim/dynamics.h"
 #include "trainsim/output.h"
 #include "trainsim/physics.h"
+#include "trainsim/pitch_static.h"
 #include "trainsim/sim.h"
 #include "trainsim/stock.h"
 
@@ -55,21 +57,6 @@ struct ts_pitch_mode {
  */
 enum ts_status ts_pitch_modes(const struct ts_suspension *s, struct ts_pitch_mode out[3],
 			      size_t *n, struct ts_err *e);
-
-/** A state of the body and what it puts on the rails. */
-struct ts_pitch_state {
-	double x_m, z_m, chi_rad;
-	double rod_force_N;       /* both rods together, + pushing the body forward */
-	double q1_N, q2_N;        /* front and rear wheel loads */
-	double transfer_N;        /* ((Q2 - Q2s) - (Q1 - Q1s)) / 2: + from front to rear */
-};
-
-/** Static wheel loads (seed 7.4.3): (m_w + m L2/(L1+L2)) g, (m_w + m L1/(L1+L2)) g. */
-void ts_pitch_static_loads(const struct ts_suspension *s, double g, double q_N[2]);
-
-/** The equilibrium under a constant force @force_N on level track. */
-enum ts_status ts_pitch_static(const struct ts_suspension *s, double g, double force_N,
-			       struct ts_pitch_state *out, struct ts_err *e);
 
 /**
  * One piece of a force history, [t0, t1]: the front wheelset's position
@@ -159,26 +146,5 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
  * vehicle or the train, when there is none or it has no suspension. */
 enum ts_status ts_pitch_pick(const struct ts_train *train, const char *id, size_t *group,
 			     struct ts_err *e);
-
-/**
- * Adhesion with load transfer: the factor on mu Q of a traction unit with
- * suspension @s whose driven axles carry a share @phi (M_adh / M) of each
- * support's load, both supports driven with equal effort, quasi-static:
- *   F_max = mu Q min(2 r1 / (1 + 2 mu phi e), 2 r2 / (1 - 2 mu phi e)),
- * e = h / (L1 + L2), r1, r2 the static shares of the wheel loads (the rear
- * term only while 2 mu phi e < 1); symmetric: 1 / (1 + mu h / L).  1 for an
- * infinite mu (no adhesion limit).
- */
-double ts_pitch_adhesion_factor(const struct ts_suspension *s, double phi, double mu);
-
-/** The adhesion coefficient the most unloaded support needs to transmit
- * @force_N (> 0) with adhesive weight @adhesive_weight_N (INFINITY when a
- * support would be lifted off). */
-double ts_pitch_adhesion_required(const struct ts_suspension *s, double phi,
-				  double adhesive_weight_N, double force_N);
-
-/** With load transfer on, every traction unit with a suspension block has
- * its adhesion reduced; TS_ERR_INPUT naming the train when none has one. */
-enum ts_status ts_pitch_check_load_transfer(const struct ts_train *train, struct ts_err *e);
 
 #endif
