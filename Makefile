@@ -71,6 +71,11 @@ $(BUILD)/tests/%: tests/unit/%.c tests/unit/check.h $(BUILD)/libtrainsim.a | $(B
 	$(CC) $(ALL_CFLAGS) -Wno-missing-prototypes -Iinclude -Isrc -Itests/unit $(SUNDIALS_CFLAGS) \
 	  $(PKG_CFLAGS) $< $(BUILD)/libtrainsim.a $(SANFLAGS) $(LDFLAGS) $(LIBS) -o $@
 
+# The physics needs no solver: test_physics links without SUNDIALS, so a
+# reference to it from physics.c or anything physics.c uses (the statics
+# of load transfer, pitch_static.c) fails `make tests-bin`.
+$(BUILD)/tests/test_physics: private LIBS = $(PKG_LIBS) -lm -pthread
+
 $(BUILD)/bench/%: bench/%.c $(BUILD)/libtrainsim.a | $(BUILD)/bench
 	$(CC) $(ALL_CFLAGS) -Wno-missing-prototypes -Iinclude -Isrc $< $(BUILD)/libtrainsim.a \
 	  $(SANFLAGS) $(LDFLAGS) $(LIBS) -o $@
