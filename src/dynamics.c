@@ -408,8 +408,8 @@ static enum ts_status solver_new(struct ts_ode **ode, struct dyn *q, int ny, dou
 				 const double *y0, struct ts_err *e)
 {
 	/* z is a few mm: 1e-10 relative, 1e-14 m absolute */
-	struct ts_ode_spec sp = {(size_t)ny, dyn_rhs, 0, NULL, q, t0, y0, 1e-10, 1e-14, NULL,
-				 1000000};
+	struct ts_ode_spec sp = {.n = (size_t)ny, .rhs = dyn_rhs, .data = q, .t0 = t0, .y0 = y0,
+				 .rtol = 1e-10, .atol = 1e-14, .max_steps = 1000000};
 	return ts_ode_new(&sp, ode, e);
 }
 

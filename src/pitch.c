@@ -593,8 +593,8 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 			y0[0] = -b.h * y0[iz + 1];
 	}
 	struct ts_ode *ode = NULL;
-	struct ts_ode_spec sp = {(size_t)ny, body_rhs, 0, NULL, &b, h->seg[0].t0_s, y0, rtol, ATOL,
-				 NULL, 1000000};
+	struct ts_ode_spec sp = {.n = (size_t)ny, .rhs = body_rhs, .data = &b, .t0 = h->seg[0].t0_s,
+				 .y0 = y0, .rtol = rtol, .atol = ATOL, .max_steps = 1000000};
 	if ((st = ts_ode_new(&sp, &ode, e)))
 		goto done;
 	const double *yy = ts_ode_y(ode);

@@ -959,7 +959,8 @@ static enum ts_status cv_setup(struct ts_sim *s, struct ts_err *e)
 	 * milliseconds for no accuracy the run time or the energy balance shows
 	 * (demo: run time within 5e-10 of rtol 1e-10, balance 1e-10) */
 	double atol[NYC] = {s->o.rtol * 1e3, s->o.rtol * 1.0};
-	struct ts_ode_spec sp = {NYC, rhs, NG, roots, s, 0, NULL, s->o.rtol, 0, atol, 100000};
+	struct ts_ode_spec sp = {.n = NYC, .rhs = rhs, .nroots = NG, .roots = roots, .data = s,
+				 .t0 = 0, .rtol = s->o.rtol, .atolv = atol, .max_steps = 100000};
 	return ts_ode_new(&sp, &s->ode, e);
 }
 

@@ -70,7 +70,8 @@ static int still(double t, const double *y, double *dy, void *data)
 static struct ts_ode *make(ts_ode_rhs_fn f, size_t nroots, ts_ode_roots_fn g, double t0,
 			   double y0, double rtol, long max_steps, struct ts_err *e)
 {
-	struct ts_ode_spec sp = {1, f, nroots, g, NULL, t0, &y0, rtol, 1e-12, NULL, max_steps};
+	struct ts_ode_spec sp = {.n = 1, .rhs = f, .nroots = nroots, .roots = g, .t0 = t0, .y0 = &y0,
+				 .rtol = rtol, .atol = 1e-12, .max_steps = max_steps};
 	struct ts_ode *o = NULL;
 	ts_err_init(e);
 	if (ts_ode_new(&sp, &o, e))
@@ -312,7 +313,7 @@ static void failures(void)
 
 	/* a setup that CVODE refuses: a negative relative tolerance
 	 * (CV_ILL_INPUT = -22); nothing is left to free */
-	struct ts_ode_spec sp = {1, decay, 0, NULL, NULL, 0, NULL, -1, 1e-12, NULL, 100};
+	struct ts_ode_spec sp = {.n = 1, .rhs = decay, .rtol = -1, .atol = 1e-12, .max_steps = 100};
 	o = NULL;
 	ts_err_init(&e);
 	capture_start(&c);
