@@ -47,27 +47,12 @@
  * changes: the seed's v(t) = v0 + a t), the rear wheelset L1 + L2 behind the
  * front.  Load transfer dQ = ((Q2 - Q2s) - (Q1 - Q1s))/2.
  *
- * Quasi-static (constant F, level track): the first row gives 2 k_tr (x + h
- * chi) = -F, so the rods carry R = F; the other two become Kv (z, chi) =
- * (0, F h): the couple F h rests on the springs alone, whatever k_tr, and
- * the moment balance of the wheel loads gives
- *   Q1 - Q1s = -F h / (L1 + L2),  Q2 - Q2s = +F h / (L1 + L2),
- * F h / (2L) for the seed's wheelbase 2L: traction unloads the front
- * wheelset, braking the rear; Q1 + Q2 stays the weight.
+ * The quasi-static limit (constant F) and the adhesion limit with load
+ * transfer are closed forms: pitch_static.c.
  *
  * Rigid rods (no traction_rod_stiffness: the limit k_tr -> infinity): x =
  * -h chi, the first row gives R = F - m h chi'', and
  *   m z'' = P1 + P2,   (J + m h^2) chi'' = L1 P1 - L2 P2 + F h.
- *
- * Adhesion with load transfer, quasi-static: both supports driven with equal
- * effort F/2, each carrying its static share r_i = Q_is / (Q1s + Q2s) of the
- * adhesive weight Q = g M_adh, its driven axles the share phi = M_adh / M
- * of its load and so of its transfer:
- *   front  F/2 <= mu (r1 Q - phi e F),   rear  F/2 <= mu (r2 Q + phi e F),
- *   e = h / (L1 + L2), so
- *   F_max = mu Q min( 2 r1 / (1 + 2 mu phi e), 2 r2 / (1 - 2 mu phi e) )
- * (the rear bound only while 2 mu phi e < 1); symmetric and all axles
- * driven: F_max = mu Q / (1 + mu h / L), L = (L1 + L2)/2.
  *
  * The state is integrated piece by piece of the force history (CVODE
  * re-initialised at each piece: the force's slope jumps there).  Extremes
@@ -83,32 +68,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
-
 #include "internal.h"
-#include "sundials_compat.h"
+#include "ode.h"
 #include "trainsim/pitch.h"
 
 #define PI 3.14159265358979323846
 #define ATOL 1e-12                 /* m, rad, m/s, rad/s: far below any response */
 #define MAX_STEPS_TOTAL 50000000L  /* the whole history */
 
-static enum ts_status need_suspension(const struct ts_suspension *s, struct ts_err *e)
-{
-	if (!s->present)
-		return ts_err_set(e, TS_ERR_INPUT, "the vehicle has no suspension data");
-	if (!(s->body_mass_kg > 0 && s->pitch_inertia_kgm2 > 0 && s->L1_m + s->L2_m > 0 &&
-	      s->k1_N_per_m > 0 && s->k2_N_per_m > 0))
-		return ts_err_set(e, TS_ERR_INPUT, "the suspension data are incomplete");
-	return TS_OK;
-}
-
 enum ts_status ts_pitch_matrices(const struct ts_suspension *s, double M[3][3], double C[3][3],
 				 double K[3][3], struct ts_err *e)
 {
-	enum ts_status st = need_suspension(s, e);
+	enum ts_status st = ts_pitch_need_suspension(s, e);
 	if (st)
 		return st;
 	if (!(s->traction_rod_stiffness_N_per_m > 0))
@@ -185,7 +156,7 @@ enum ts_status ts_pitch_modes(const struct ts_suspension *s, struct ts_pitch_mod
 			      size_t *n, struct ts_err *e)
 {
 	*n = 0;
-	enum ts_status st = need_suspension(s, e);
+	enum ts_status st = ts_pitch_need_suspension(s, e);
 	if (st)
 		return st;
 	double m = s->body_mass_kg, J = s->pitch_inertia_kgm2, h = s->drawbar_height_m;
@@ -256,45 +227,6 @@ enum ts_status ts_pitch_modes(const struct ts_suspension *s, struct ts_pitch_mod
 			out[k].shape[i] = q[i] / norm;
 	}
 	*n = (size_t)nd;
-	return TS_OK;
-}
-
-/* ---- static equilibrium ---- */
-
-void ts_pitch_static_loads(const struct ts_suspension *s, double g, double q[2])
-{
-	double L = s->L1_m + s->L2_m, m = s->body_mass_kg, mw = s->unsprung_mass_kg;
-	q[0] = (mw + m * s->L2_m / L) * g;
-	q[1] = (mw + m * s->L1_m / L) * g;
-}
-
-enum ts_status ts_pitch_static(const struct ts_suspension *s, double g, double F,
-			       struct ts_pitch_state *out, struct ts_err *e)
-{
-	memset(out, 0, sizeof *out);
-	enum ts_status st = need_suspension(s, e);
-	if (st)
-		return st;
-	/* the springs carry the couple F h: Kv (z, chi) = (0, F h) */
-	double h = s->drawbar_height_m;
-	double a = s->k1_N_per_m + s->k2_N_per_m;
-	double b = s->k1_N_per_m * s->L1_m - s->k2_N_per_m * s->L2_m;
-	double d = s->k1_N_per_m * s->L1_m * s->L1_m + s->k2_N_per_m * s->L2_m * s->L2_m;
-	double det = a * d - b * b;
-	out->z_m = -b * F * h / det;
-	out->chi_rad = a * F * h / det;
-	/* the rods stretch by F / (2 k_tr) (rigid: not at all) */
-	double stretch = s->traction_rod_stiffness_N_per_m > 0
-				 ? F / (2 * s->traction_rod_stiffness_N_per_m) : 0;
-	out->x_m = -stretch - h * out->chi_rad;
-	out->rod_force_N = F;
-	double qs[2];
-	ts_pitch_static_loads(s, g, qs);
-	double p1 = -s->k1_N_per_m * (out->z_m + s->L1_m * out->chi_rad);
-	double p2 = -s->k2_N_per_m * (out->z_m - s->L2_m * out->chi_rad);
-	out->q1_N = qs[0] + p1;
-	out->q2_N = qs[1] + p2;
-	out->transfer_N = (p2 - p1) / 2;
 	return TS_OK;
 }
 
@@ -406,7 +338,6 @@ struct body {
 	double m, J, Jr, h, kt2, g;
 	double qs[2];
 	const struct ts_pitch_segment *sg;
-	char msg[512];
 };
 
 /* State layout: 3-DOF (x, z, chi, x', z', chi'), rigid (z, chi, z', chi'). */
@@ -505,11 +436,9 @@ static void evaluate(const struct body *b, double t, const double *y, struct eva
 	o->dchi = chid;
 }
 
-static int body_rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *data)
+static int body_rhs(double t, const double *y, double *dy, void *data)
 {
 	const struct body *b = data;
-	const double *y = N_VGetArrayPointer(yv);
-	double *dy = N_VGetArrayPointer(ydot);
 	struct eval ev;
 	evaluate(b, t, y, &ev);
 	int n = b->rigid ? 2 : 3;
@@ -544,19 +473,19 @@ static void root_values(const struct eval *ev, double *g)
 /* The zero of function @i in [ta, tb] (values ga, gb of opposite signs) on
  * CVODE's interpolant of the last step (Illinois false position), and the
  * state there in @ev. */
-static void locate(struct body *b, void *cv, N_Vector tmp, int i, double ta, double ga,
-		   double tb, double gb, struct eval *ev, double *troot)
+static void locate(struct body *b, struct ts_ode *ode, int i, double ta, double ga, double tb,
+		   double gb, struct eval *ev, double *troot)
 {
-	double g[NROOTS];
+	double g[NROOTS], y[6];
 	int side = 0;
 	double t = tb;
 	for (int it = 0; it < 100 && tb - ta > 4e-16 * fmax(1, fabs(tb)); it++) {
 		t = (ta * gb - tb * ga) / (gb - ga);
 		if (!(t > ta && t < tb))
 			t = (ta + tb) / 2;
-		if (CVodeGetDky(cv, t, 0, tmp))
+		if (ts_ode_interpolate(ode, t, y, NULL))
 			break;
-		evaluate(b, t, N_VGetArrayPointer(tmp), ev);
+		evaluate(b, t, y, ev);
 		root_values(ev, g);
 		if (g[i] == 0)
 			break;
@@ -574,20 +503,10 @@ static void locate(struct body *b, void *cv, N_Vector tmp, int i, double ta, dou
 			side = 1;
 		}
 	}
-	if (!CVodeGetDky(cv, t, 0, tmp))
-		evaluate(b, t, N_VGetArrayPointer(tmp), ev);
+	if (!ts_ode_interpolate(ode, t, y, NULL))
+		evaluate(b, t, y, ev);
 	*troot = t;
 }
-
-#if SUNDIALS_VERSION_MAJOR < 7
-static void body_error(int code, const char *module, const char *function, char *msg, void *data)
-{
-	(void)code;
-	(void)module;
-	struct body *b = data;
-	snprintf(b->msg, sizeof b->msg, "%s: %s", function, msg);
-}
-#endif
 
 static void note(struct ts_pitch_extreme *x, int bigger, double value, int wheelset,
 		 const struct eval *ev, double t)
@@ -637,7 +556,7 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 				struct ts_err *e)
 {
 	memset(out, 0, sizeof *out);
-	enum ts_status st = need_suspension(s, e);
+	enum ts_status st = ts_pitch_need_suspension(s, e);
 	if (st)
 		return st;
 	if (!h->n)
@@ -663,46 +582,22 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 	double lever = b.h / (s->L1_m + s->L2_m);
 	int n = b.rigid ? 2 : 3, ny = 2 * n, iz = b.rigid ? 0 : 1;
 
-	SUNContext ctx = NULL;
-	void *cv = NULL;
-	N_Vector y = NULL, tmp = NULL;
-	SUNNonlinearSolver nls = NULL;
-	if (TS_SUN_CONTEXT_CREATE(&ctx) || !(y = N_VNew_Serial(ny, ctx)) ||
-	    !(tmp = N_VNew_Serial(ny, ctx)) ||
-	    !(cv = CVodeCreate(CV_ADAMS, ctx))) {
-		st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot create the integrator");
-		goto done;
-	}
-	double *yy = N_VGetArrayPointer(y);
-	N_VConst(0, y);
 	/* at rest on the wheelsets where the history starts (no spring deflected) */
+	double y0[6] = {0, 0, 0, 0, 0, 0};
 	if (p) {
 		double s0 = h->seg[0].s0_m, L = s->L1_m + s->L2_m;
 		double z1 = ts_zt(p, s0, 0), z2 = ts_zt(p, s0 - L, 0);
-		yy[iz] = (z1 * s->L2_m + z2 * s->L1_m) / L;
-		yy[iz + 1] = (z1 - z2) / L;
+		y0[iz] = (z1 * s->L2_m + z2 * s->L1_m) / L;
+		y0[iz + 1] = (z1 - z2) / L;
 		if (!b.rigid)
-			yy[0] = -b.h * yy[iz + 1];
+			y0[0] = -b.h * y0[iz + 1];
 	}
-	int flag = CVodeInit(cv, body_rhs, h->seg[0].t0_s, y);
-	if (!flag)
-		flag = CVodeSStolerances(cv, rtol, ATOL);
-	if (!flag)
-		flag = CVodeSetUserData(cv, &b);
-	if (!flag && !(nls = SUNNonlinSol_FixedPoint(y, 0, ctx)))
-		flag = -1;
-	if (!flag)
-		flag = CVodeSetNonlinearSolver(cv, nls);
-	if (!flag)
-		flag = CVodeSetMaxNumSteps(cv, 1000000);
-#if SUNDIALS_VERSION_MAJOR < 7
-	if (!flag)
-		flag = CVodeSetErrHandlerFn(cv, body_error, &b);
-#endif
-	if (flag) {
-		st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: setup failed (flag %d)", flag);
+	struct ts_ode *ode = NULL;
+	struct ts_ode_spec sp = {.n = (size_t)ny, .rhs = body_rhs, .data = &b, .t0 = h->seg[0].t0_s,
+				 .y0 = y0, .rtol = rtol, .atol = ATOL, .max_steps = 1000000};
+	if ((st = ts_ode_new(&sp, &ode, e)))
 		goto done;
-	}
+	const double *yy = ts_ode_y(ode);
 	for (int k = 0; k < 3; k++) {
 		out->phase[k].min_load.value = INFINITY;
 		out->phase[k].max_load.value = -INFINITY;
@@ -718,23 +613,18 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 		if (!(sg->t1_s > sg->t0_s))
 			continue;
 		t = sg->t0_s;
-		if (CVodeReInit(cv, t, y) || CVodeSetStopTime(cv, sg->t1_s)) {
-			st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: cannot restart at %.3f s", t);
+		if ((st = ts_ode_reinit(ode, t, yy, e)) || (st = ts_ode_set_stop_time(ode, sg->t1_s, e)))
 			goto done;
-		}
 		evaluate(&b, t, yy, &ev);
 		observe(out, &last, &ev, t, lever, trace);
 		root_values(&ev, gprev);
 		long ns = 0;
 		while (t < sg->t1_s) {
 			double tret;
-			flag = CVode(cv, sg->t1_s, y, &tret, CV_ONE_STEP);
-			if (flag < 0) {
-				st = ts_err_set(e, TS_ERR_SOLVER, "CVODE failed at %.3f s: %s (flag %d)", t,
-						b.msg[0] ? b.msg : "integration error", flag);
+			enum ts_ode_stop stop;
+			if ((st = ts_ode_step(ode, sg->t1_s, TS_ODE_ONE_STEP, &tret, &stop, e)))
 				goto done;
-			}
-			CVodeGetNumSteps(cv, &ns);
+			ns = ts_ode_steps(ode);
 			if (out->steps + ns > MAX_STEPS_TOTAL) {
 				st = ts_err_set(e, TS_ERR_SOLVER, "CVODE: more than %ld steps for the body "
 								  "(at %.3f s)", MAX_STEPS_TOTAL, tret);
@@ -747,7 +637,7 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 				double th = fmax(root_floor[i], ROOT_REL * gmax[i]);
 				if (gprev[i] * gnow[i] < 0 && fmax(fabs(gprev[i]), fabs(gnow[i])) > th) {
 					double tr;
-					locate(&b, cv, tmp, i, t, gprev[i], tret, gnow[i], &er, &tr);
+					locate(&b, ode, i, t, gprev[i], tret, gnow[i], &er, &tr);
 					observe(out, &last, &er, tr, lever, NULL);
 					out->roots++;
 				}
@@ -771,20 +661,11 @@ enum ts_status ts_pitch_respond(const struct ts_suspension *s, double g,
 	out->final.transfer_N = ev.transfer;
 	out->final_acc_z_mps2 = ev.acc[1];
 done:
-	if (cv)
-		CVodeFree(&cv);
-	if (nls)
-		SUNNonlinSolFree(nls);
-	if (y)
-		N_VDestroy(y);
-	if (tmp)
-		N_VDestroy(tmp);
-	if (ctx)
-		SUNContext_Free(&ctx);
+	ts_ode_free(ode);
 	return st;
 }
 
-/* ---- which vehicle, and adhesion ---- */
+/* ---- which vehicle ---- */
 
 enum ts_status ts_pitch_pick(const struct ts_train *t, const char *id, size_t *group,
 			     struct ts_err *e)
@@ -803,49 +684,4 @@ enum ts_status ts_pitch_pick(const struct ts_train *t, const char *id, size_t *g
 	if (id)
 		return ts_err_set(e, TS_ERR_INPUT, "vehicle '%s' is not in train '%s'", id, t->spec);
 	return ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block", t->spec);
-}
-
-/* the static shares r1, r2 of the wheel loads and the lever e = h/(L1 + L2) */
-static void shares(const struct ts_suspension *s, double *r1, double *r2, double *lever)
-{
-	double q[2];
-	ts_pitch_static_loads(s, 1, q);
-	*r1 = q[0] / (q[0] + q[1]);
-	*r2 = q[1] / (q[0] + q[1]);
-	*lever = s->drawbar_height_m / (s->L1_m + s->L2_m);
-}
-
-double ts_pitch_adhesion_factor(const struct ts_suspension *s, double phi, double mu)
-{
-	if (!s->present || !(mu > 0) || isinf(mu))
-		return 1;
-	double r1, r2, lev;
-	shares(s, &r1, &r2, &lev);
-	double k = 2 * mu * phi * lev;
-	double f = 2 * r1 / (1 + k);
-	if (k < 1 && 2 * r2 / (1 - k) < f)
-		f = 2 * r2 / (1 - k);
-	return f;
-}
-
-double ts_pitch_adhesion_required(const struct ts_suspension *s, double phi, double Q, double F)
-{
-	double r1, r2, lev;
-	shares(s, &r1, &r2, &lev);
-	double front = r1 * Q - phi * lev * F, rear = r2 * Q + phi * lev * F;
-	if (!(front > 0) || !(rear > 0))
-		return INFINITY;
-	double a = F / 2 / front, b = F / 2 / rear;
-	return a > b ? a : b;
-}
-
-enum ts_status ts_pitch_check_load_transfer(const struct ts_train *t, struct ts_err *e)
-{
-	for (size_t i = 0; i < t->ngroups; i++)
-		if (t->groups[i].v->has_traction && t->groups[i].v->suspension.present)
-			return TS_OK;
-	return ts_err_set(e, TS_ERR_INPUT,
-			  "--load-transfer: no traction unit of train '%s' has a suspension block "
-			  "(body_mass, pitch_inertia, unsprung_mass, front, rear, drawbar_height)",
-			  t->spec);
 }
