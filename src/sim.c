@@ -1528,55 +1528,103 @@ static enum phase_end hold_phase(struct run *u)
 	return end;
 }
 
+/* The functions whose signs tell the law of the braking work at time t of
+ * braking at b from (x0, v0): the braking force asked, m_eff b - W (traction
+ * where it is negative), and with regenerative braking where its share
+ * min(F_b, F_regen, P_regen/v) changes between its three terms. */
+static int brake_switches(struct ts_sim *s, double x0, double v0, double t, double *sw)
+{
+	double b = s->decel_mps2, v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+	struct fstate f;
+	double need = s->meff_kg * b - resistance(s, x, v, &f);
+	sw[0] = need;
+	if (!(s->regen_force_N > 0))
+		return 1;
+	sw[1] = need - s->regen_force_N;
+	sw[2] = need * v - s->regen_power_W;
+	sw[3] = s->regen_force_N * v - s->regen_power_W;
+	return 4;
+}
+
+static int cmp_time(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/* 0, the times in (0, tau) where a function of brake_switches changes
+ * sign, and tau, ascending (at most BRAKE_SPLITS): between two, every
+ * integrand of the braking work is a polynomial in t.  W is one of degree 4
+ * in t, so each function has at most 5 roots; they are looked for at 16
+ * times, the ends included, and placed by bisection.  (A sign change looked
+ * for only among the three Gauss points of the whole phase went unseen near
+ * its ends: traction while braking was counted as negative braking.) */
+#define BRAKE_SPLITS 24
+static int brake_splits(struct ts_sim *s, double x0, double v0, double tau, double *ts)
+{
+	enum { SAMPLES = 16 };
+	int n = 0;
+	ts[n++] = 0;
+	double prev[4], cur[4], tp = 0;
+	int nsw = brake_switches(s, x0, v0, 0, prev);
+	for (int k = 1; k <= SAMPLES; k++) {
+		double t = tau * k / SAMPLES;
+		brake_switches(s, x0, v0, t, cur);
+		for (int j = 0; j < nsw; j++) {
+			if ((cur[j] >= 0) == (prev[j] >= 0) || n >= BRAKE_SPLITS - 1)
+				continue;
+			double lo = tp, hi = t, sw[4];
+			for (int it = 0; it < 200 && hi - lo > 1e-13 * tau; it++) {
+				double mid = (lo + hi) / 2;
+				brake_switches(s, x0, v0, mid, sw);
+				if ((sw[j] >= 0) == (prev[j] >= 0))
+					lo = mid;
+				else
+					hi = mid;
+			}
+			ts[n++] = (lo + hi) / 2;
+		}
+		memcpy(prev, cur, sizeof prev);
+		tp = t;
+	}
+	qsort(ts + 1, (size_t)(n - 1), sizeof *ts, cmp_time);
+	ts[n++] = tau;
+	return n;
+}
+
 /* Increments of the work integrals over tau of braking at b from (x0, v0):
  * v = v0 - b t, x = x0 + v0 t - b t^2/2.  W v is a polynomial of degree 5
- * in t (the aerodynamic factor and the open-air share are linear in x), so
- * 3-point Gauss-Legendre is exact where the braking force keeps its sign;
- * elsewhere, and for the electric share (min(F_b, F_regen, P_regen/v)),
- * composite Gauss on 16 pieces. */
+ * in t (the aerodynamic factor and the open-air share are linear in x), and
+ * between the times of brake_splits so is every integrand (F_b v, the
+ * traction, and the electric share's F_b v, F_regen v or P_regen), so
+ * 3-point Gauss-Legendre is exact on each part. */
 static void brake_work(struct ts_sim *s, double x0, double v0, double tau, double *dy)
 {
 	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
 	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-	double b = s->decel_mps2;
-	int pieces = 1;
-	for (int pass = 0; pass < 2; pass++) {
-		double trac = 0, brake = 0, elec = 0, res = 0;
-		int mixed = 0;
-		double sign = 0;
-		for (int k = 0; k < pieces; k++) {
-			double t0 = tau * k / pieces, h = tau / pieces;
-			for (int q = 0; q < 3; q++) {
-				double t = t0 + h / 2 * (1 + gx[q]);
-				double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
-				struct fstate f;
-				double W = resistance(s, x, v, &f);
-				double need = s->meff_kg * b - W;
-				double wq = gw[q] * h / 2 * v;
-				if (sign == 0)
-					sign = need >= 0 ? 1 : -1;
-				else if ((need >= 0 ? 1 : -1) != sign)
-					mixed = 1;
-				double Fb = need > 0 ? need : 0;
-				trac += (need < 0 ? -need : 0) * wq;
-				brake += Fb * wq;
-				elec += electric_brake(s, Fb, v) * wq;
-				res += (W - f.w_grad / 1000.0 * s->weight_N) * wq;
-			}
+	double b = s->decel_mps2, ts[BRAKE_SPLITS];
+	int nsplit = brake_splits(s, x0, v0, tau, ts);
+	double trac = 0, brake = 0, elec = 0, res = 0;
+	for (int i = 0; i + 1 < nsplit; i++) {
+		double h = ts[i + 1] - ts[i];
+		for (int q = 0; q < 3; q++) {
+			double t = ts[i] + h / 2 * (1 + gx[q]);
+			double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+			struct fstate f;
+			double W = resistance(s, x, v, &f);
+			double need = s->meff_kg * b - W;
+			double wq = gw[q] * h / 2 * v;
+			double Fb = need > 0 ? need : 0;
+			trac += (need < 0 ? -need : 0) * wq;
+			brake += Fb * wq;
+			elec += electric_brake(s, Fb, v) * wq;
+			res += (W - f.w_grad / 1000.0 * s->weight_N) * wq;
 		}
-		if (pass == 0 && (mixed || s->regen_force_N > 0)) {
-			/* the exact parts from the single interval, the rest from pieces */
-			dy[Y_RES] = res;
-			pieces = 16;
-			continue;
-		}
-		dy[Y_TRAC] = trac;
-		dy[Y_BRAKE] = brake;
-		dy[Y_ELEC] = elec;
-		if (pass == 0)
-			dy[Y_RES] = res;
-		break;
 	}
+	dy[Y_TRAC] = trac;
+	dy[Y_BRAKE] = brake;
+	dy[Y_ELEC] = elec;
+	dy[Y_RES] = res;
 	double x1 = x0 + v0 * tau - b * tau * tau / 2;
 	dy[Y_GRAD] = s->weight_N / 1000.0 *
 		     ts_profile_mean_integral(&s->tk.gradient, x0, x1, s->tk.train_length_m);
