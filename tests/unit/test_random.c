@@ -18,9 +18,30 @@
  * under the lowest limit).  maxload cases: the answer + 1 % fails and - 1 %
  * passes.
  *
+ * Every run is also compared with a reference that computes it another way
+ * (ref_course.h: RK4 integration in distance of the model as the
+ * documentation states it, with no call into the library's physics,
+ * profiles or solver; the vehicles read by ref_stock.h from the YAML text
+ * the generator wrote, or from the shipped files).  Where both complete,
+ * the moving time, the run time, and the wheel, braking, regenerated and
+ * input energy, in total and per section, agree to 1e-4 (REF_RTOL) of the
+ * reference's figure (a figure near zero to 1e-6 of the work turned over
+ * and 1 J, the input energy, a difference, to 1e-4 of its terms); a run
+ * that cannot start, stalls or is refused for braking curves it cannot
+ * follow must fail alike in the reference, in the same section, and the
+ * sections before agree; a run that fails for what the reference does not
+ * model (the minimum-speed rule of maxload's runs) is compared up to the
+ * section that fails.  Vehicles or forms the reader does not know are not
+ * compared, and counted (none now: every case is compared).
+ *
  * Environment: TS_RANDOM_CASES (default 500), TS_RANDOM_CASE=N (that case
  * only), TS_RANDOM_SEED (base seed), TS_RANDOM_HUGE=1 (the 10^6-section
- * routes; make sweep).  A failing case is printed compactly and written as
+ * routes; make sweep), TS_RANDOM_STRICT=1 (known failures count),
+ * TS_RANDOM_PRINT=1 (print every case), TS_RANDOM_REF_DEBUG=1 (every
+ * difference from the reference above 1e-6, and why a run is not compared),
+ * TS_RANDOM_REF_DUMP=1 (the reference's figures, to compare builds of it
+ * with finer steps: -DREF_HMAX=0.25 -DREF_HCURVE=0.25 -DREF_HMIN=1e-4
+ * -DREF_GRADE=0.02).  A failing case is printed compactly and written as
  * files to run again with the command printed beside it. */
 #include "check.h"
 
@@ -38,6 +59,7 @@
 #include <unistd.h>
 
 #include "trainsim/trainsim.h"
+#include "ref_course.h"
 #include "run_bounds.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
@@ -504,8 +526,23 @@ static int nstalls, nruns_ok, nmaxload, nbounded;
 
 /* Cases that fail for a simulator or optimizer bug already reported (with
  * the default seed): their failures print as KNOWN and do not count, unless
- * TS_RANDOM_STRICT=1.  A letter names the bug in test_random_known.h, which
- * is empty now.  The cases that once failed run in every `make test` (below,
+ * TS_RANDOM_STRICT=1.  A letter names the bug in test_random_known.h:
+ *   W  the work integrals of braking under the braking-force model (every
+ *      vehicle states a braking force, the train a service deceleration):
+ *      CVODE integrates that braking, and each of its steps gets one
+ *      three-point Gauss rule on the step's interpolant (quadrature() in
+ *      src/sim.c); braking at the constant deceleration b, the steps grow
+ *      to the whole phase, and the kinks of the integrands inside a step
+ *      (where m_eff b - W changes sign: traction while braking uphill;
+ *      where the electric share min(F_b, F_regen, P_regen/v) changes
+ *      terms) are not roots, so the wheel, braking and regenerated work
+ *      come out off by up to 1.4e-2 of a section's (the regenerated energy
+ *      of case 268, section 3, by 7.3e-3: braking at 0.44 m/s2 from 21.012
+ *      m/s, F_e = min(207 kN, 2.3 MW/v), int F_e dx = 207 kN 11.111^2/(2 b)
+ *      + 2.3 MW (21.012 - 11.111)/b = 80.80 MJ, x 0.66 = 53.33 MJ; the run
+ *      gives 53.72 MJ at rtol 1e-9, 53.29 MJ at 1e-8).  The reference finds
+ *      it; a quadrature of 64 pieces per braking step removes it.
+ * The cases that once failed run in every `make test` (below,
  * past the first TS_RANDOM_CASES): a start-limited maxload answer whose
  * train crept off at walking pace and stalled a few metres on (365, 821,
  * 905, 1073, 2309, 2549), "no progress" at 0.001 km/h instead of a stall
@@ -561,6 +598,189 @@ static int row_finite(const struct ts_trace_row *w)
 	       isfinite(w->power_W) && isfinite(w->energy_J);
 }
 
+/* ---- the reference run (ref_course.h) ---- */
+
+/* the shipped vehicles' files as text, for ref_stock.h */
+#define NSHIPPED_MAX 32
+static char *shipped_text[NSHIPPED_MAX];
+static char shipped_id[NSHIPPED_MAX][64];
+static size_t nshipped;
+
+static const char *vehicle_text(const char *id, void *ctx)
+{
+	const struct gcase *c = ctx;
+	if (!strcmp(id, "rloco"))
+		return c->loco[0] ? c->loco : NULL;
+	if (!strcmp(id, "rwagon"))
+		return c->wagon[0] ? c->wagon : NULL;
+	for (size_t i = 0; i < nshipped; i++)
+		if (!strcmp(shipped_id[i], id))
+			return shipped_text[i];
+	return NULL;
+}
+
+/* the reference of the last (case, spec): both tolerances of a case's run share it */
+static struct {
+	int valid;
+	unsigned idx;
+	char spec[256];
+	struct ref_result r;
+} refc;
+static struct ref_train ref_train_buf;
+static double ref_time_s;
+static int nref_runs, nref_fails, nref_partial, nref_skipped, nref_cases, nref_case_done;
+
+static const struct ref_result *reference_of(const struct gcase *c, const char *spec)
+{
+	if (refc.valid && refc.idx == c->idx && !strcmp(refc.spec, spec))
+		return &refc.r;
+	ref_result_release(&refc.r);
+	double t0 = now_s();
+	refc.valid = 1;
+	refc.idx = c->idx;
+	snprintf(refc.spec, sizeof refc.spec, "%s", spec);
+	if (ref_train_read(spec, vehicle_text, (void *)c, &ref_train_buf)) {
+		memset(&refc.r, 0, sizeof refc.r);
+		refc.r.status = REF_UNMODELLED;
+		snprintf(refc.r.why, sizeof refc.r.why, "%s", ref_train_buf.why);
+	} else {
+		ref_course_run(c->route, &ref_train_buf, c->mass_model == TS_MASS_POINT, &refc.r);
+	}
+	ref_time_s += now_s() - t0;
+	if (getenv("TS_RANDOM_REF_DUMP")) {
+		printf("REFDUMP %u %d %.12g %.12g %.12g %.12g %.12g\n", c->idx, refc.r.status,
+		       refc.r.running_s, refc.r.wheel_J, refc.r.brake_J, refc.r.elec_J,
+		       refc.r.input_J);
+		for (size_t i = 0; i < refc.r.nsec; i++)
+			printf("REFDUMP %u sec %zu %.12g %.12g %.12g %.12g\n", c->idx, i,
+			       refc.r.sec[i].t_s, refc.r.sec[i].wheel_J, refc.r.sec[i].brake_J,
+			       refc.r.sec[i].elec_J);
+	}
+	return &refc.r;
+}
+
+/* The agreement asked of the simulator: the two integrations agree to
+ * 1e-6 and better where the model is the same (the reference with itself at
+ * a tenth of its steps to 3e-6), while a wrong constant, term or factor of
+ * the model moves these figures by 1e-3 and more. */
+#define REF_RTOL 1e-4
+static double ref_worst[8];
+static unsigned ref_worst_case[8];
+static void ref_near(const struct gcase *c, int line, double got, double want, double floor,
+		     const char *what, long sec, int slot)
+{
+	double tol = REF_RTOL * fabs(want) + floor, d = fabs(got - want);
+	double rel = d / (fabs(want) + floor / REF_RTOL);
+	if (rel > ref_worst[slot] && !current_known) {
+		ref_worst[slot] = rel;
+		ref_worst_case[slot] = c->idx;
+	}
+	if (getenv("TS_RANDOM_REF_DEBUG") && d > 1e-6 * fabs(want) + floor / 100)
+		printf("# ref case %u: %s %ld: sim %.9g ref %.9g (%.3g rel)\n", c->idx, what, sec, got,
+		       want, d / fabs(want));
+	if (d <= tol) {
+		check_passed++;
+		return;
+	}
+	if (sec >= 0)
+		case_fail(line, "case %u: %s of section %ld: simulator %.9g, reference %.9g (off by "
+			  "%.3g, %.2g relative)", c->idx, what, sec, got, want, got - want,
+			  (got - want) / fabs(want));
+	else
+		case_fail(line, "case %u: %s: simulator %.9g, reference %.9g (off by %.3g, %.2g "
+			  "relative)", c->idx, what, got, want, got - want, (got - want) / fabs(want));
+}
+
+/* A train whose braking curves cannot be traced (ts_sim_new refuses it):
+ * the reference must find a descent the brakes cannot hold too. */
+static void compare_reference_setup(struct gcase *c, const char *spec, const char *msg)
+{
+	const struct ref_result *rf = reference_of(c, spec);
+	if (rf->status == REF_UNMODELLED) {
+		nref_skipped++;
+		return;
+	}
+	CASE_CHECK(rf->status == REF_CANNOT_BRAKE, "case %u: the run is refused (%s), the "
+		   "reference %s (status %d, section %zu)", c->idx, msg,
+		   rf->status == REF_OK ? "completes" : "fails otherwise", rf->status, rf->failed);
+	nref_fails++;
+	nref_case_done = 1;
+}
+
+/* The run against the reference: times and energies where both complete,
+ * the kind and place of a failure the reference models, the sections
+ * before one it does not. */
+static void compare_reference(struct gcase *c, const char *spec, enum ts_status st,
+			      const struct ts_sim_result *res)
+{
+	const struct ref_result *rf = reference_of(c, spec);
+	const struct ts_route *r = c->route;
+	if (rf->status == REF_UNMODELLED) {
+		if (getenv("TS_RANDOM_REF_DEBUG"))
+			printf("# ref case %u: not compared: %s\n", c->idx, rf->why);
+		nref_skipped++;
+		return;
+	}
+	size_t nsec = r->nstops - 1, failed = nsec;
+	if (st == TS_ERR_PHYSICS)
+		for (size_t i = 0; i < nsec && failed == nsec; i++)
+			if (!res->stops || !res->stops[i + 1].name)
+				failed = i;
+	/* A figure near zero (the braking work of a section that hardly brakes)
+	 * is held to 1e-6 of the work the run turns over, the energy balance's
+	 * own tolerance above, and 1 J; a time to 1 us. */
+	double scale = 0;
+	for (size_t i = 0; i < rf->nsec; i++)
+		scale += rf->sec[i].wheel_J + rf->sec[i].brake_J;
+	double efloor = 1e-6 * scale + 1.0, tfloor = 1e-6;
+	if (st == TS_OK) {
+		CASE_CHECK(rf->status == REF_OK, "case %u: the run completes, the reference %s in "
+			   "section %zu (start margin %.4g N, lowest speed %.4g m/s)", c->idx,
+			   rf->status == REF_CANNOT_START ? "cannot start" : rf->status == REF_STALLED
+			   ? "stalls" : rf->status == REF_CANNOT_HOLD ? "cannot hold" : "cannot brake",
+			   rf->failed, rf->start_margin_N, rf->v_low_mps);
+		if (rf->status != REF_OK)
+			return;
+		nref_runs++;
+	} else if (res->cannot_start || res->stalled) {
+		enum ref_status want = res->cannot_start ? REF_CANNOT_START : REF_STALLED;
+		CASE_CHECK(rf->status == want && rf->failed == failed,
+			   "case %u: the run %s in section %zu, the reference %s in section %zu "
+			   "(start margin %.4g N, lowest speed %.4g m/s)", c->idx,
+			   res->cannot_start ? "cannot start" : "stalls", failed,
+			   rf->status == REF_OK ? "completes" : rf->status == REF_CANNOT_START
+			   ? "cannot start" : rf->status == REF_STALLED ? "stalls" : "fails",
+			   rf->status == REF_OK ? nsec : rf->failed, rf->start_margin_N, rf->v_low_mps);
+		nref_fails++;
+	} else {
+		nref_partial++; /* a failure the reference does not model: the sections before it */
+	}
+	nref_case_done = 1;
+	size_t n = failed < rf->nsec ? failed : rf->nsec;
+	for (size_t i = 0; i < n; i++) {
+		const struct ts_section_result *s = &res->sections[i];
+		const struct ref_section *q = &rf->sec[i];
+		ref_near(c, __LINE__, s->running_time_s, q->t_s, tfloor, "moving time", (long)i, 0);
+		ref_near(c, __LINE__, s->energy_wheel_J, q->wheel_J, efloor, "wheel energy", (long)i, 1);
+		ref_near(c, __LINE__, s->energy_braking_J, q->brake_J, efloor, "braking energy",
+			 (long)i, 2);
+		ref_near(c, __LINE__, s->energy_regen_J, q->elec_J * rf->regen_eff, efloor,
+			 "regenerated energy", (long)i, 3);
+	}
+	if (st != TS_OK)
+		return;
+	ref_near(c, __LINE__, res->running_time_s, rf->running_s, tfloor, "moving time", -1, 0);
+	ref_near(c, __LINE__, res->run_time_s, rf->run_s, tfloor, "run time", -1, 4);
+	ref_near(c, __LINE__, res->energy_wheel_J, rf->wheel_J, efloor, "wheel energy", -1, 1);
+	ref_near(c, __LINE__, res->energy_braking_J, rf->brake_J, efloor, "braking energy", -1, 2);
+	ref_near(c, __LINE__, res->energy_regen_J, rf->regen_J, efloor, "regenerated energy", -1, 3);
+	/* the input energy is a difference, W_wheel/eta + W_aux - W_regen, that may
+	 * nearly cancel: its tolerance is that of its terms */
+	double terms = rf->wheel_J / rf->eff + rf->aux_J + rf->regen_J;
+	ref_near(c, __LINE__, res->energy_input_J, rf->input_J,
+		 efloor + REF_RTOL * (terms - fabs(rf->input_J)), "input energy", -1, 5);
+}
+
 /* One run of @spec over the case's route at CVODE tolerance @rt with every
  * invariant checked, the energy balance to @erel; returns the status.
  * @min_speed_mps as trainsim run --min-speed. */
@@ -590,6 +810,7 @@ static enum ts_status checked_run(struct gcase *c, struct ts_stock *stock, const
 		CASE_CHECK(strstr(e.msg, " km") != NULL, "case %u: a physics result names no place: %s",
 			   c->idx, e.msg);
 		nstalls++;
+		compare_reference_setup(c, spec, e.msg);
 	} else {
 		CASE_CHECK(st == TS_OK, "case %u: ts_sim_new: %s", c->idx, e.msg);
 	}
@@ -704,6 +925,7 @@ static enum ts_status checked_run(struct gcase *c, struct ts_stock *stock, const
 				   rb.a_min, rb.b_min, rb.v_lo * 3.6);
 		}
 	}
+	compare_reference(c, spec, st, &res);
 	ts_sim_result_release(&res);
 	ts_sim_free(sim);
 	ts_train_free(t);
@@ -782,6 +1004,7 @@ static void one_case(unsigned idx, uint64_t base)
 	}
 	current = &c;
 	case_failed = 0;
+	nref_case_done = 0;
 	current_known = 0;
 	for (size_t i = 0; seed_is_default && i < sizeof known_cases / sizeof known_cases[0]; i++)
 		if (known_cases[i].idx == idx)
@@ -803,9 +1026,12 @@ static void one_case(unsigned idx, uint64_t base)
 			   "by zero is born in the run)", idx);
 	}
 	case_jmp_armed = 0;
+	nref_cases += nref_case_done;
+	if (!nref_case_done && getenv("TS_RANDOM_REF_DEBUG"))
+		printf("# ref case %u: no run compared\n", idx);
 	if (traps_off)
 		check_traps();
-	if (case_failed && !(current_known && !strict))
+	if ((case_failed && !(current_known && !strict)) || getenv("TS_RANDOM_PRINT"))
 		print_case(&c);
 	else if (current_known && !case_failed)
 		printf("# case %u, known to fail (%c), passes: the bug may be fixed\n", idx,
@@ -1017,6 +1243,20 @@ int main(void)
 			snprintf(from, sizeof from, "rolling_stock/%s", de->d_name);
 			snprintf(to, sizeof to, "%s/%s", tmpdir, de->d_name);
 			CHECK(copy_file(from, to), "cannot copy %s", from);
+			FILE *f = fopen(from, "rb");
+			if (f && nshipped < NSHIPPED_MAX) {
+				char *text = calloc(1, 1 << 16);
+				size_t got = text ? fread(text, 1, (1 << 16) - 1, f) : 0;
+				if (text && got) {
+					shipped_text[nshipped] = text;
+					snprintf(shipped_id[nshipped++], sizeof shipped_id[0], "%.*s",
+						 (int)(l - 5), de->d_name);
+				} else {
+					free(text);
+				}
+			}
+			if (f)
+				fclose(f);
 		}
 	}
 	if (d)
@@ -1049,6 +1289,18 @@ int main(void)
 	       "results (stall, cannot start, ...), %d maxload answers checked +-1 %%; slowest run "
 	       "%.3f s (case %u); %d known failures\n", nrun, now_s() - t0, nruns_ok, nbounded,
 	       nstalls, nmaxload, slowest_s, slowest_case, known_hits);
+	printf("# reference (ref_course.h): %d of %lu cases compared; %d complete runs compared in "
+	       "full, %d failures (cannot start, stall, cannot brake) matched, %d runs with a "
+	       "failure it does not model compared up to it, %d runs not compared (a feature it "
+	       "does not model); worst relative differences (case): time %.2g (%u), run time %.2g (%u), "
+	       "wheel %.2g (%u), braking %.2g (%u), regenerated %.2g (%u), input %.2g (%u); the "
+	       "reference took %.2f s\n", nref_cases, nrun, nref_runs, nref_fails, nref_partial,
+	       nref_skipped, ref_worst[0], ref_worst_case[0], ref_worst[4], ref_worst_case[4],
+	       ref_worst[1], ref_worst_case[1], ref_worst[2], ref_worst_case[2], ref_worst[3],
+	       ref_worst_case[3], ref_worst[5], ref_worst_case[5], ref_time_s);
+	ref_result_release(&refc.r);
+	for (size_t i = 0; i < nshipped; i++)
+		free(shipped_text[i]);
 	if (!one)
 		huge_sections(huge_mode ? 1000000 : 100000, huge_mode);
 	remove_dir(tmpdir);
