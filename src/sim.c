@@ -1615,11 +1615,96 @@ static enum phase_end brake_phase(struct run *u, double t_run0)
  * h^4/384 times the fourth derivative, lies far under CVODE's own: at the
  * first orders after a restart its dense output is the coarser of the two
  * (and costs a Nordsieck sum per point). */
+/* Where CVODE integrates braking (every vehicle states its braking force),
+ * the signs whose changes are kinks of the work integrands inside a step:
+ * braking against traction, the cap of service braking by the braking
+ * force, and the branch of the electric share min(F_b, F_regen, P_regen/v).
+ * They are not roots of the run (the motion is smooth across them), so
+ * quadrature() cuts its Gauss sum there. */
+static int quad_signs(struct ts_sim *s, double x, double v, double *g)
+{
+	struct fstate f;
+	forces(s, s->reg, x, v, &f);
+	int n = 0;
+	g[n++] = f.Fb - f.F;
+	if (s->cap_decel)
+		g[n++] = s->meff_kg * s->decel_mps2 - f.W - s->brake_force_N;
+	if (s->regen_force_N > 0 && s->regen_power_W > 0) {
+		g[n++] = f.Fb - s->regen_force_N;
+		g[n++] = s->regen_force_N * v - s->regen_power_W;
+		g[n++] = f.Fb * v - s->regen_power_W;
+	}
+	return n;
+}
+
+/* The cubic Hermite interpolant of (s, v) over a step of length H at the
+ * fraction r of it. */
+struct hermite {
+	double x0, x1, v0, v1, a0, a1, H;
+};
+
+static void hermite_at(const struct hermite *c, double r, double *x, double *v)
+{
+	double r2 = r * r, r3 = r2 * r;
+	double h00 = 2 * r3 - 3 * r2 + 1, h10 = r3 - 2 * r2 + r;
+	double h01 = -2 * r3 + 3 * r2, h11 = r3 - r2;
+	*x = h00 * c->x0 + h10 * c->H * c->v0 + h01 * c->x1 + h11 * c->H * c->v1;
+	*v = h00 * c->v0 + h10 * c->H * c->a0 + h01 * c->v1 + h11 * c->H * c->a1;
+	if (*v < 0)
+		*v = 0;
+}
+
+#define QUAD_SCAN 8    /* samples of quad_signs along one braking step */
+#define QUAD_SIGNS 5   /* at most that many sign functions */
+
+/* The fractions of a braking step where a sign of quad_signs changes, in
+ * (0, 1), ascending, after cut[0] = 0 and before the closing 1; returns
+ * their count with both ends. */
+static int quad_cuts(struct ts_sim *s, const struct hermite *c, double *cut)
+{
+	int nc = 0;
+	double g0[QUAD_SIGNS], g1[QUAD_SIGNS], gm[QUAD_SIGNS], x, v;
+	cut[nc++] = 0;
+	hermite_at(c, 0, &x, &v);
+	int ng = quad_signs(s, x, v, g0);
+	for (int k = 1; k <= QUAD_SCAN; k++) {
+		double ra = (double)(k - 1) / QUAD_SCAN, rb = (double)k / QUAD_SCAN;
+		hermite_at(c, rb, &x, &v);
+		quad_signs(s, x, v, g1);
+		int first = nc;
+		for (int j = 0; j < ng; j++) {
+			if ((g0[j] < 0) == (g1[j] < 0))
+				continue;
+			double lo = ra, hi = rb;
+			int neg = g0[j] < 0;
+			for (int i = 0; i < 60; i++) {
+				double mid = lo + (hi - lo) / 2;
+				if (mid <= lo || mid >= hi)
+					break;
+				hermite_at(c, mid, &x, &v);
+				quad_signs(s, x, v, gm);
+				if ((gm[j] < 0) == neg)
+					lo = mid;
+				else
+					hi = mid;
+			}
+			double r = lo + (hi - lo) / 2;
+			int i = nc++;
+			for (; i > first && cut[i - 1] > r; i--)
+				cut[i] = cut[i - 1];
+			cut[i] = r;
+		}
+		memcpy(g0, g1, sizeof g0);
+	}
+	cut[nc++] = 1;
+	return nc;
+}
+
 static void quadrature(struct ts_sim *s, double a, double b, const double *y0, double *y)
 {
 	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
 	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-	double H = b - a, h = H / 2;
+	double H = b - a;
 	struct fstate f;
 	double v0 = y0[Y_V] > 0 ? y0[Y_V] : 0, v1 = y[Y_V] > 0 ? y[Y_V] : 0;
 	double a0;
@@ -1636,21 +1721,26 @@ static void quadrature(struct ts_sim *s, double a, double b, const double *y0, d
 	s->end_x = y[Y_S];
 	s->end_v = v1;
 	s->end_a = a1;
-	for (int k = 0; k < 3; k++) {
-		double r = (1 + gx[k]) / 2, r2 = r * r, r3 = r2 * r;
-		double h00 = 2 * r3 - 3 * r2 + 1, h10 = r3 - 2 * r2 + r;
-		double h01 = -2 * r3 + 3 * r2, h11 = r3 - r2;
-		double x = h00 * y0[Y_S] + h10 * H * y0[Y_V] + h01 * y[Y_S] + h11 * H * y[Y_V];
-		double v = h00 * v0 + h10 * H * a0 + h01 * v1 + h11 * H * a1;
-		if (v < 0)
-			v = 0;
-		forces(s, s->reg, x, v, &f);
-		double w = gw[k] * h * v;
-		y[Y_TRAC] += w * f.F;
-		y[Y_BRAKE] += w * f.Fb;
-		y[Y_ELEC] += w * electric_brake(s, f.Fb, v);
-		y[Y_RES] += w * (f.W - f.w_grad / 1000.0 * s->weight_N);
-		y[Y_GRAD] += w * f.w_grad / 1000.0 * s->weight_N;
+	struct hermite c = {y0[Y_S], y[Y_S], v0, v1, a0, a1, H};
+	double cut[2 + QUAD_SIGNS * QUAD_SCAN] = {0, 1};
+	int nc = 2;
+	if (s->reg == TS_REG_BRAKE || s->reg == TS_REG_BACK)
+		nc = quad_cuts(s, &c, cut);
+	for (int p = 0; p + 1 < nc; p++) {
+		double r0 = cut[p], hr = cut[p + 1] - cut[p];
+		if (hr <= 0)
+			continue;
+		for (int k = 0; k < 3; k++) {
+			double x, v;
+			hermite_at(&c, r0 + hr * (1 + gx[k]) / 2, &x, &v);
+			forces(s, s->reg, x, v, &f);
+			double w = gw[k] * H * hr / 2 * v;
+			y[Y_TRAC] += w * f.F;
+			y[Y_BRAKE] += w * f.Fb;
+			y[Y_ELEC] += w * electric_brake(s, f.Fb, v);
+			y[Y_RES] += w * (f.W - f.w_grad / 1000.0 * s->weight_N);
+			y[Y_GRAD] += w * f.w_grad / 1000.0 * s->weight_N;
+		}
 	}
 }
 

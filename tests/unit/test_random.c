@@ -527,21 +527,11 @@ static int nstalls, nruns_ok, nmaxload, nbounded;
 /* Cases that fail for a simulator or optimizer bug already reported (with
  * the default seed): their failures print as KNOWN and do not count, unless
  * TS_RANDOM_STRICT=1.  A letter names the bug in test_random_known.h:
- *   W  the work integrals of braking under the braking-force model (every
- *      vehicle states a braking force, the train a service deceleration):
- *      CVODE integrates that braking, and each of its steps gets one
- *      three-point Gauss rule on the step's interpolant (quadrature() in
- *      src/sim.c); braking at the constant deceleration b, the steps grow
- *      to the whole phase, and the kinks of the integrands inside a step
- *      (where m_eff b - W changes sign: traction while braking uphill;
- *      where the electric share min(F_b, F_regen, P_regen/v) changes
- *      terms) are not roots, so the wheel, braking and regenerated work
- *      come out off by up to 1.4e-2 of a section's (the regenerated energy
- *      of case 268, section 3, by 7.3e-3: braking at 0.44 m/s2 from 21.012
- *      m/s, F_e = min(207 kN, 2.3 MW/v), int F_e dx = 207 kN 11.111^2/(2 b)
- *      + 2.3 MW (21.012 - 11.111)/b = 80.80 MJ, x 0.66 = 53.33 MJ; the run
- *      gives 53.72 MJ at rtol 1e-9, 53.29 MJ at 1e-8).  The reference finds
- *      it; a quadrature of 64 pieces per braking step removes it.
+ * (none now: the braking work under the braking-force model, W, off by up
+ * to 1.4e-2 of a section where a CVODE step crossed a kink of its
+ * integrands, was fixed by cutting each braking step's Gauss sum there,
+ * quad_cuts() in src/sim.c; its cases 73, 268, 392 and 500 are in the
+ * default set, and 574, 678, 722 and 823 below).
  * The cases that once failed run in every `make test` (below,
  * past the first TS_RANDOM_CASES): a start-limited maxload answer whose
  * train crept off at walking pace and stalled a few metres on (365, 821,
@@ -550,9 +540,11 @@ static int nstalls, nruns_ok, nmaxload, nbounded;
  * (2524, 2965), a NaN from a braking curve traced into a descent the brakes
  * cannot hold (2745), an energy balance off by 1.6e-5 over a step across a
  * kink of an effort table (2675), and an uninitialised root function (1209,
- * 1525, 2204). */
-static const unsigned regression_cases[] = {365,  821,  905,  1073, 1209, 1525, 1949,
-					    2204, 2309, 2524, 2549, 2675, 2745, 2965};
+ * 1525, 2204), braking work under the braking-force model across kinks of
+ * its integrands inside one CVODE step (574, 678, 722, 823). */
+static const unsigned regression_cases[] = {365,  574,  678,  722,  821,  823,  905,  1073,
+					    1209, 1525, 1949, 2204, 2309, 2524, 2549, 2675,
+					    2745, 2965};
 struct known {
 	unsigned idx;
 	char bug;
