@@ -20,7 +20,6 @@
 #include <strings.h>
 
 #include "internal.h"
-#include "track.h"
 #include "trainsim/plot.h"
 
 /* Greys for everything that is not data (text, frames, grid, stops): no
@@ -541,7 +540,6 @@ struct profile_ctx {
 	const struct ts_route *rt;
 	const struct ts_train *t;
 	const struct ts_sim_result *r;
-	const struct ts_profile *ceiling;
 	const struct ts_plot_band *bands;
 	size_t nbands;
 	size_t nlabels;                 /* distinct labels, in order of first appearance */
@@ -601,6 +599,16 @@ static unsigned regime_colour(enum ts_regime g)
 	}
 }
 
+/* The ceiling of run @r at @x: the last piece from at or before @x (the
+ * first before its start). */
+static double ceiling_at(const struct ts_sim_result *r, double x)
+{
+	size_t k = 0;
+	while (k + 1 < r->nceiling && r->ceiling[k + 1].from_m <= x)
+		k++;
+	return r->ceiling[k].speed_mps;
+}
+
 /* Dashed vertical lines at the stops through one panel. */
 static void stop_lines(cairo_t *cr, const struct axes *a, const struct ts_route *rt)
 {
@@ -622,7 +630,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	const struct profile_ctx *c = vctx;
 	const struct ts_route *rt = c->rt;
 	const struct ts_sim_result *r = c->r;
-	const struct ts_profile *ce = c->ceiling;
+	const struct ts_ceiling_piece *ce = r->ceiling;
 	const double L = 80, R = TS_PLOT_PROFILE_W_PX - 24;
 	const double len_km = rt->length_m / 1000;
 	char head[256], sub[768], rtime[32];
@@ -637,9 +645,9 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 
 	/* speed panel */
 	double vtop = 0;
-	for (size_t k = 0; k < ce->n; k++)
-		if (isfinite(ce->val[k]) && ce->val[k] > vtop)
-			vtop = ce->val[k];
+	for (size_t k = 0; k < r->nceiling; k++)
+		if (isfinite(ce[k].speed_mps) && ce[k].speed_mps > vtop)
+			vtop = ce[k].speed_mps;
 	if (r->max_speed_mps > vtop)
 		vtop = r->max_speed_mps;
 	vtop *= 3.6;
@@ -666,16 +674,16 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	rgb(cr, TS_PLOT_RGB_CEILING);
 	cairo_set_line_width(cr, 1.6);
 	{
-		double x = 0, v = ts_profile_at(ce, 0);
+		double x = 0, v = ceiling_at(r, 0);
 		cairo_move_to(cr, ax_x(&sp, 0), ax_y(&sp, v * 3.6));
-		for (size_t k = 0; k < ce->n; k++) {
-			if (ce->x[k] <= x)
+		for (size_t k = 0; k < r->nceiling; k++) {
+			if (ce[k].from_m <= x)
 				continue;
-			if (ce->x[k] >= rt->length_m)
+			if (ce[k].from_m >= rt->length_m)
 				break;
-			cairo_line_to(cr, ax_x(&sp, ce->x[k] / 1000), ax_y(&sp, v * 3.6));
-			x = ce->x[k];
-			v = ce->val[k];
+			cairo_line_to(cr, ax_x(&sp, ce[k].from_m / 1000), ax_y(&sp, v * 3.6));
+			x = ce[k].from_m;
+			v = ce[k].speed_mps;
 			cairo_line_to(cr, ax_x(&sp, x / 1000), ax_y(&sp, v * 3.6));
 		}
 		cairo_line_to(cr, ax_x(&sp, len_km), ax_y(&sp, v * 3.6));
@@ -926,21 +934,16 @@ enum ts_status ts_plot_profile_bands(const char *path, const struct ts_route *ro
 	if (res->ntrace < 2)
 		return ts_err_set(e, TS_ERR_INPUT, "%s: the run has no driving course to draw "
 						   "(record it)", path);
+	if (!res->nceiling)
+		return ts_err_set(e, TS_ERR_INPUT, "%s: the run carries no speed ceiling to draw "
+						   "(record it)", path);
 	if (!(route->length_m > 0))
 		return ts_err_set(e, TS_ERR_INPUT, "%s: the route has no length", path);
-	struct ts_phys_opts po = TS_PHYS_OPTS_INIT;
-	struct ts_track tk;
-	enum ts_status st = ts_track_build(&tk, route, train, &po, 0, e);
-	if (st)
-		return st;
 	c.rt = route;
 	c.t = train;
 	c.r = res;
-	c.ceiling = &tk.ceiling;
-	st = render(path, TS_PLOT_PROFILE_W_PX, TS_PLOT_PROFILE_H_PX, draw_profile, &c, layout, tmps,
-		    e);
-	ts_track_release(&tk);
-	return st;
+	return render(path, TS_PLOT_PROFILE_W_PX, TS_PLOT_PROFILE_H_PX, draw_profile, &c, layout,
+		      tmps, e);
 }
 
 /* ------------------------------------------------------------------ */

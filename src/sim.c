@@ -1096,6 +1096,7 @@ void ts_sim_result_release(struct ts_sim_result *r)
 	free(r->stops);
 	free(r->sections);
 	free(r->trace);
+	free(r->ceiling);
 	memset(r, 0, sizeof *r);
 }
 
@@ -2352,6 +2353,16 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 			 r->brake_capped_gradient_permille, r->brake_capped_m,
 			 r->brake_capped_decel_mps2, r->brake_capped_decel_at_m / 1000,
 			 r->brake_capped_decel_gradient_permille);
+	if (s->o.record && s->tk.ceiling.n) {
+		/* the ceiling with the course, so a picture draws what this run obeyed */
+		const struct ts_profile *c = &s->tk.ceiling;
+		r->ceiling = malloc(c->n * sizeof *r->ceiling);
+		if (!r->ceiling)
+			g.failed_alloc = 1;
+		for (size_t k = 0; r->ceiling && k < c->n; k++)
+			r->ceiling[k] = (struct ts_ceiling_piece){c->x[k], c->val[k]};
+		r->nceiling = r->ceiling ? c->n : 0;
+	}
 	if (g.failed_alloc && !st)
 		st = ts_err_set(e, TS_ERR_NOMEM, "out of memory while recording the driving course");
 	return st;

@@ -76,9 +76,10 @@ struct ts_plot_layout {
 /**
  * The run profile of @res (a run with its driving course recorded) of
  * @train over @route: speed over position coloured by regime with the
- * speed ceiling (limits under the whole train and the train's maximum),
- * stops; below it the gradients, the curves and the cumulative input
- * energy.  All arguments are borrowed.
+ * speed ceiling the run used (@res's ceiling: limits under the whole
+ * train and the train's maximum), stops; below it the gradients, the
+ * curves and the cumulative input energy.  A result with no course or no
+ * ceiling is TS_ERR_INPUT.  All arguments are borrowed.
  */
 enum ts_status ts_plot_profile(const char *path, const struct ts_route *route,
 			       const struct ts_train *train, const struct ts_sim_result *res,

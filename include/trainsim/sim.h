@@ -66,6 +66,13 @@ struct ts_section_result {
 	double energy_wheel_J, energy_braking_J, energy_regen_J, energy_aux_J, energy_input_J;
 };
 
+/** One piece of the speed ceiling: from @from_m (head position, m along the
+ * route) to the next piece's from_m the head may run at most @speed_mps
+ * (the lowest limit under the whole train and the train's own maximum). */
+struct ts_ceiling_piece {
+	double from_m, speed_mps;
+};
+
 #define TS_SIM_MAX_WARNINGS 4
 #define TS_SIM_WARNING_LEN 480
 
@@ -127,6 +134,13 @@ struct ts_sim_result {
 	struct ts_section_result *sections;
 	size_t ntrace;
 	struct ts_trace_row *trace;
+	/* The speed ceiling the run used, kept with the driving course (record;
+	 * else 0 and NULL): pieces in ascending from_m, the first holding from
+	 * the start of the route, the last to its end; before a drive's cap or
+	 * scale (ts_drive), with the train length and maximum of this run's
+	 * train.  Freed by ts_sim_result_release. */
+	size_t nceiling;
+	struct ts_ceiling_piece *ceiling;
 };
 
 /**

@@ -386,6 +386,127 @@ static void demo_free(struct ts_route *rt, struct ts_train *t, struct ts_sim *si
 	ts_route_free(rt);
 }
 
+/* Per row of the picture, inside area @a less a 2 px rim (the frame), the
+ * pixels that are colour @c laid over white at an opacity of 0.5 or more:
+ * the same share of 255 - c in every channel (within 0.04; the greys of the
+ * grid and the stop lines are off that line or fainter).  Returns the
+ * number of rows, -1 when the PNG cannot be read. */
+static int blend_rows(const char *png, unsigned c, const struct ts_plot_area *a, long *rows,
+		      int maxrows)
+{
+	cairo_surface_t *s = cairo_image_surface_create_from_png(png);
+	if (cairo_surface_status(s)) {
+		cairo_surface_destroy(s);
+		return -1;
+	}
+	int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+	int stride = cairo_image_surface_get_stride(s);
+	const unsigned char *data = cairo_image_surface_get_data(s);
+	int n = h < maxrows ? h : maxrows;
+	for (int y = 0; y < n; y++) {
+		rows[y] = 0;
+		if (y < a->y0_px + 2 || y >= a->y1_px - 2)
+			continue;
+		const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+		for (int x = (int)a->x0_px + 2; x < (int)a->x1_px - 2 && x < w; x++) {
+			double lo = 2, hi = -1;
+			for (int sh = 16; sh >= 0; sh -= 8) {
+				double share = (255.0 - (double)((row[x] >> sh) & 255)) /
+					       (255.0 - (double)((c >> sh) & 255));
+				lo = fmin(lo, share);
+				hi = fmax(hi, share);
+			}
+			rows[y] += lo >= 0.5 && hi <= 1.0 + 1e-9 && hi - lo <= 0.04;
+		}
+	}
+	cairo_surface_destroy(s);
+	return n;
+}
+
+/* The most pixels of @rows in 5 rows running (a 1.6 px line antialiased
+ * over at most 3 rows, with a row to spare either side), and its first row. */
+static long best_band(const long *rows, int n, int *at)
+{
+	long best = -1;
+	for (int y = 0; y + 5 <= n; y++) {
+		long sum = rows[y] + rows[y + 1] + rows[y + 2] + rows[y + 3] + rows[y + 4];
+		if (sum > best) {
+			best = sum;
+			*at = y;
+		}
+	}
+	return best;
+}
+
+/* The run carries its speed ceiling, and the profile draws that ceiling,
+ * not one of its own. */
+static void ceiling_checks(const struct ts_route *rt, const struct ts_train *t,
+			   const struct ts_sim_result *r)
+{
+	/* routes/demo.yaml's limits (km/h from km) 60 from 0, 130 from 1.0, 160
+	 * from 7.5, 100 from 12.8, 130 from 16.0, 100 from 19.0, 130 from 27.0,
+	 * 160 from 32.0, 100 from 38.2, 60 from 41.0, under the whole train of
+	 * L = 18.5 + 10 x 15 = 168.5 m (el18.yaml, wagon_4x18t.yaml): a rise
+	 * takes effect L after its start, a drop at once; and never above the
+	 * wagons' 120 km/h, so 130 and 160 are both 120 and merge */
+	const double L = 168.5;
+	const struct ts_ceiling_piece want[] = {
+		{0, 60},         {1000 + L, 120},  {12800, 100}, {16000 + L, 120},
+		{19000, 100},    {27000 + L, 120}, {38200, 100}, {41000, 60}};
+	const size_t nw = sizeof want / sizeof want[0];
+	CHECK_NEAR(t->length_m, L, 1e-9, 0, "train length");
+	CHECK(r->nceiling == nw && r->ceiling, "ceiling: %zu pieces, want %zu", r->nceiling, nw);
+	for (size_t k = 0; k < nw && k < r->nceiling; k++) {
+		CHECK_NEAR(r->ceiling[k].from_m, want[k].from_m, 1e-9, 0, "ceiling piece from");
+		CHECK_NEAR(r->ceiling[k].speed_mps, want[k].speed_mps / 3.6, 1e-12, 0,
+			   "ceiling piece speed");
+	}
+
+	/* the same run with a ceiling of 110 km/h throughout, a speed the run's
+	 * own ceiling never has (the scale stays: the run's 120 km/h is the top
+	 * either way): a line of that colour across the speed panel, where the
+	 * run's own picture has only the steps crossing that height */
+	struct ts_sim_result flat = *r;
+	struct ts_ceiling_piece one = {0, 110 / 3.6};
+	flat.nceiling = 1;
+	flat.ceiling = &one;
+	char own[256], p[256];
+	path_in(own, sizeof own, "ceiling_own.png");
+	path_in(p, sizeof p, "ceiling_flat.png");
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_plot_layout lay;
+	CHECK(ts_plot_profile(own, rt, t, r, &lay, NULL, &e) == TS_OK, "%s", e.msg);
+	CHECK(ts_plot_profile(p, rt, t, &flat, &lay, NULL, &e) == TS_OK, "%s", e.msg);
+	enum { ROWS = TS_PLOT_PROFILE_H_PX };
+	static long rows_flat[ROWS], rows_own[ROWS];
+	int n1 = blend_rows(p, TS_PLOT_RGB_CEILING, &lay.area[0], rows_flat, ROWS);
+	int n2 = blend_rows(own, TS_PLOT_RGB_CEILING, &lay.area[0], rows_own, ROWS);
+	CHECK(n1 == ROWS && n2 == ROWS, "ceiling pictures read back");
+	if (n1 == ROWS && n2 == ROWS) {
+		int at = 0;
+		long line = best_band(rows_flat, ROWS, &at);
+		long there = rows_own[at] + rows_own[at + 1] + rows_own[at + 2] + rows_own[at + 3] +
+			     rows_own[at + 4];
+		/* the panel is 1096 px wide (less the rim), a 1.6 px line covers
+		 * one or two of its rows at half opacity or more, and the speed
+		 * line crosses 110 km/h a dozen times, hiding a few px each */
+		CHECK(line > 900, "a 110 km/h ceiling: %ld px of it in rows %d to %d", line, at, at + 4);
+		/* the run's own ceiling: 10 vertical steps through those rows */
+		CHECK(there < 100, "the run's own ceiling: %ld px in rows %d to %d", there, at, at + 4);
+	}
+
+	/* a result with a course but no ceiling: refused, no file */
+	struct ts_sim_result none = *r;
+	none.nceiling = 0;
+	none.ceiling = NULL;
+	path_in(p, sizeof p, "noceiling.svg");
+	ts_err_init(&e);
+	CHECK(ts_plot_profile(p, rt, t, &none, NULL, NULL, &e) == TS_ERR_INPUT,
+	      "no ceiling: TS_ERR_INPUT");
+	CHECK(access(p, F_OK) != 0, "no ceiling: no file");
+}
+
 static void profile_checks(struct ts_stock *st)
 {
 	struct ts_err e;
@@ -423,6 +544,7 @@ static void profile_checks(struct ts_stock *st)
 	ts_err_init(&e);
 	CHECK(ts_plot_profile(p, rt, t, &bare, NULL, NULL, &e) == TS_ERR_INPUT, "no trace: TS_ERR_INPUT");
 	CHECK(access(p, F_OK) != 0, "no trace: no file");
+	ceiling_checks(rt, t, &r);
 done:
 	demo_free(rt, t, sim, &r);
 }
