@@ -20,7 +20,7 @@ endif
 # SUNDIALS ships no .pc file on Debian: flags are overridable variables.
 SUNDIALS_CFLAGS ?=
 SUNDIALS_LIBS   ?= -lsundials_cvode -lsundials_nvecserial
-# NLopt, libyaml, cairo and fontconfig (plot.c frees its caches at exit)
+# NLopt, libyaml, cairo and fontconfig (plot_kit.c frees its caches at exit)
 # through pkg-config (evaluated when used, after `make deps`).
 PKG_CFLAGS = $(shell pkg-config --cflags nlopt yaml-0.1 cairo fontconfig 2>/dev/null)
 PKG_LIBS   = $(shell pkg-config --libs nlopt yaml-0.1 cairo fontconfig 2>/dev/null || echo -lnlopt -lyaml -lcairo -lfontconfig)
