@@ -108,7 +108,7 @@ static void draw_effort(cairo_t *cr, const void *vctx, struct ts_plot_layout *la
 	double ystep = ts_pk_nice_step(top, 8);
 	struct ts_pk_axes a = {L, 72, R, 720, c->from_mps * 3.6, c->to_mps * 3.6, 0, 0, 0};
 	a.ymax = ceil(top / ystep) * ystep;
-	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, 12), 1);
+	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, 12), ts_pk_label_number);
 	ts_pk_grid_y(cr, &a, ystep);
 	ts_pk_font(cr, 13, 0);
 	ts_pk_rgb(cr, PK_RGB_TEXT);

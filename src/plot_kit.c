@@ -44,6 +44,43 @@ void ts_plot_cleanup(void)
 	FcFini();
 }
 
+/* Text metrics of DejaVu Sans, in em */
+#define CAP_EM 0.73             /* the height of its capitals */
+#define SPAN_EM 1.164           /* from ascent to descent */
+/* the white box under boxed text */
+#define BOX_ALPHA 0.85
+#define BOX_MARGIN_PX 2         /* either side of the text */
+#define BOX_ABOVE_EM 0.22       /* above the capitals */
+#define BOX_HEIGHT_EM 1.16
+/* the heading and the subtitle under it: baselines of capitals' tops,
+ * sizes and the least they are shrunk to */
+#define TITLE_Y_PX 22
+#define TITLE_FONT_PX 18
+#define TITLE_MIN_PX 10
+#define SUB_Y_PX 48
+#define SUB_FONT_PX 13
+#define SUB_MIN_PX 8
+/* legends */
+#define LEGEND_INSET_PX 10      /* the box from the data area's corner */
+#define LEGEND_PAD_PX 8         /* inside the box, less LEGEND_TRIM_PX above and below */
+#define LEGEND_TRIM_PX 2
+#define LEGEND_LINE_PX 19       /* one entry's height */
+#define LEGEND_SWATCH_PX 26     /* a swatch's width */
+#define LEGEND_LABEL_GAP_PX 6   /* from the swatch to its label */
+#define LEGEND_GAP_PX 8         /* twice this between entries in a row */
+#define LEGEND_BAND_HALF_PX 6   /* half the height of a band's swatch */
+#define LEGEND_MARKER_PX 4.5    /* a marker's radius or half-width */
+#define LEGEND_CIRCLE_LINE_PX 1.5
+#define LEGEND_CROSS_LINE_PX 2
+#define LEGEND_ALPHA 0.9
+#define RGB_LEGEND_BORDER 0xc0c0c0
+
+void ts_pk_rgba(cairo_t *cr, unsigned c, double alpha)
+{
+	cairo_set_source_rgba(cr, (double)((c >> 16) & 255) / 255.0, (double)((c >> 8) & 255) / 255.0,
+			      (double)(c & 255) / 255.0, alpha);
+}
+
 void ts_pk_font(cairo_t *cr, double size_px, int bold)
 {
 	cairo_select_font_face(cr, PK_FONT, CAIRO_FONT_SLANT_NORMAL,
@@ -58,16 +95,12 @@ double ts_pk_text_width(cairo_t *cr, const char *s)
 	return te.x_advance;
 }
 
-/* Text with its box placed by fractions: @ha 0 left, 0.5 centre, 1 right
- * of @x; @va 0 top, 0.5 middle, 1 bottom (the baseline) of capitals at @y.
- * Returns the width. */
 double ts_pk_text(cairo_t *cr, double x, double y, double ha, double va, const char *s)
 {
 	cairo_font_extents_t fe;
 	cairo_font_extents(cr, &fe);
 	double w = ts_pk_text_width(cr, s);
-	/* capital height of DejaVu Sans: 0.73 em */
-	double cap = 0.73 * (fe.ascent + fe.descent) / 1.164;
+	double cap = CAP_EM * (fe.ascent + fe.descent) / SPAN_EM;
 	cairo_move_to(cr, x - ha * w, y + (1 - va) * cap);
 	cairo_show_text(cr, s);
 	/* no current point left behind for the next path to start from */
@@ -75,25 +108,24 @@ double ts_pk_text(cairo_t *cr, double x, double y, double ha, double va, const c
 	return w;
 }
 
-/* The same on a white box, to stay readable over lines. */
 double ts_pk_text_boxed(cairo_t *cr, double x, double y, double ha, double va, const char *s)
 {
 	cairo_font_extents_t fe;
 	cairo_font_extents(cr, &fe);
-	/* the font size: DejaVu Sans spans 1.164 em from ascent to descent */
-	double w = ts_pk_text_width(cr, s), h = (fe.ascent + fe.descent) / 1.164;
-	double left = x - ha * w, top = y - va * 0.73 * h;
+	/* the font size, from the span of the font's extents */
+	double w = ts_pk_text_width(cr, s), h = (fe.ascent + fe.descent) / SPAN_EM;
+	double left = x - ha * w, top = y - va * CAP_EM * h;
 	cairo_save(cr);
-	cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-	cairo_rectangle(cr, left - 2, top - 0.22 * h, w + 4, 1.16 * h);
+	ts_pk_rgba(cr, PK_RGB_WHITE, BOX_ALPHA);
+	cairo_rectangle(cr, left - BOX_MARGIN_PX, top - BOX_ABOVE_EM * h, w + 2 * BOX_MARGIN_PX,
+			BOX_HEIGHT_EM * h);
 	cairo_fill(cr);
 	cairo_restore(cr);
 	return ts_pk_text(cr, x, y, ha, va, s);
 }
 
-/* Shrink the font until @s fits in @maxw px (not below @min_px). */
 void ts_pk_fit_font(cairo_t *cr, const char *s, double size_px, double min_px, int bold,
-		     double maxw)
+		    double maxw)
 {
 	ts_pk_font(cr, size_px, bold);
 	double w = ts_pk_text_width(cr, s);
@@ -118,7 +150,6 @@ void ts_pk_area_of(const struct ts_pk_axes *a, struct ts_plot_area *out)
 	out->y1_px = a->y1;
 }
 
-/* A round tick step near span/target: 1, 2 or 5 times a power of ten. */
 double ts_pk_nice_step(double span, double target)
 {
 	if (!(span > 0) || !isfinite(span))
@@ -146,7 +177,6 @@ void ts_pk_number(char *buf, size_t n, double x, int decimals)
 	}
 }
 
-/* The multiples k step in [lo, hi]. */
 long ts_pk_tick_first(double lo, double step)
 {
 	return (long)ceil(lo / step - 1e-9);
@@ -160,63 +190,89 @@ long ts_pk_tick_last(double hi, double step)
 void ts_pk_frame(cairo_t *cr, const struct ts_pk_axes *a)
 {
 	ts_pk_rgb(cr, PK_RGB_FRAME);
-	cairo_set_line_width(cr, 1);
-	cairo_rectangle(cr, a->x0 + 0.5, a->y0 + 0.5, a->x1 - a->x0 - 1, a->y1 - a->y0 - 1);
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
+	/* the hairline inside the box, on its outermost pixels */
+	cairo_rectangle(cr, a->x0 + PK_HAIRLINE_PX / 2.0, a->y0 + PK_HAIRLINE_PX / 2.0,
+			a->x1 - a->x0 - PK_HAIRLINE_PX, a->y1 - a->y0 - PK_HAIRLINE_PX);
 	cairo_stroke(cr);
 }
 
-/* Vertical grid lines every @step; tick labels below when @labels. */
-void ts_pk_grid_x(cairo_t *cr, const struct ts_pk_axes *a, double step, int labels)
+void ts_pk_label_number(char *buf, size_t n, double value, double step)
 {
-	int dec = ts_pk_step_decimals(step);
-	ts_pk_font(cr, 12, 0);
+	ts_pk_number(buf, n, value, ts_pk_step_decimals(step));
+}
+
+void ts_pk_grid_x(cairo_t *cr, const struct ts_pk_axes *a, double step, ts_pk_label_fn label)
+{
+	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
 	for (long k = ts_pk_tick_first(a->xmin, step); k <= ts_pk_tick_last(a->xmax, step); k++) {
-		double x = floor(ts_pk_ax_x(a, (double)k * step)) + 0.5;
+		double x = ts_pk_crisp(ts_pk_ax_x(a, (double)k * step));
 		ts_pk_rgb(cr, PK_RGB_GRID);
-		cairo_set_line_width(cr, 1);
+		cairo_set_line_width(cr, PK_HAIRLINE_PX);
 		cairo_move_to(cr, x, a->y0);
 		cairo_line_to(cr, x, a->y1);
 		cairo_stroke(cr);
 		ts_pk_rgb(cr, PK_RGB_FRAME);
 		cairo_move_to(cr, x, a->y1);
-		cairo_line_to(cr, x, a->y1 + 4);
+		cairo_line_to(cr, x, a->y1 + PK_TICK_PX);
 		cairo_stroke(cr);
-		if (labels) {
+		if (label) {
 			char buf[32];
-			ts_pk_number(buf, sizeof buf, (double)k * step, dec);
+			label(buf, sizeof buf, (double)k * step, step);
 			ts_pk_rgb(cr, PK_RGB_TEXT);
-			ts_pk_text(cr, x, a->y1 + 8, 0.5, 0, buf);
+			ts_pk_text(cr, x, a->y1 + PK_TICK_LABEL_DY_PX, 0.5, 0, buf);
 		}
 	}
 }
 
-/* Horizontal grid lines every @step with tick labels at the left. */
 void ts_pk_grid_y(cairo_t *cr, const struct ts_pk_axes *a, double step)
 {
 	int dec = ts_pk_step_decimals(step);
-	ts_pk_font(cr, 12, 0);
+	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
 	for (long k = ts_pk_tick_first(a->ymin, step); k <= ts_pk_tick_last(a->ymax, step); k++) {
-		double y = floor(ts_pk_ax_y(a, (double)k * step)) + 0.5;
+		double y = ts_pk_crisp(ts_pk_ax_y(a, (double)k * step));
 		ts_pk_rgb(cr, PK_RGB_GRID);
-		cairo_set_line_width(cr, 1);
+		cairo_set_line_width(cr, PK_HAIRLINE_PX);
 		cairo_move_to(cr, a->x0, y);
 		cairo_line_to(cr, a->x1, y);
 		cairo_stroke(cr);
-		ts_pk_rgb(cr, PK_RGB_FRAME);
-		cairo_move_to(cr, a->x0 - 4, y);
-		cairo_line_to(cr, a->x0, y);
-		cairo_stroke(cr);
+		ts_pk_tick_left(cr, a, y);
 		char buf[32];
 		ts_pk_number(buf, sizeof buf, (double)k * step, dec);
 		ts_pk_rgb(cr, PK_RGB_TEXT);
-		ts_pk_text(cr, a->x0 - 7, y, 1, 0.5, buf);
+		ts_pk_text(cr, a->x0 - PK_TICK_LABEL_DX_PX, y, 1, 0.5, buf);
 	}
 }
 
-/* An axis title turned upright, centred on the box's height, @dx px left of it. */
+void ts_pk_tick_left(cairo_t *cr, const struct ts_pk_axes *a, double y)
+{
+	ts_pk_rgb(cr, PK_RGB_FRAME);
+	cairo_move_to(cr, a->x0 - PK_TICK_PX, y);
+	cairo_line_to(cr, a->x0, y);
+	cairo_stroke(cr);
+}
+
+void ts_pk_tick_right(cairo_t *cr, const struct ts_pk_axes *a, double y, const char *label)
+{
+	ts_pk_rgb(cr, PK_RGB_FRAME);
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
+	cairo_move_to(cr, a->x1, y);
+	cairo_line_to(cr, a->x1 + PK_TICK_PX, y);
+	cairo_stroke(cr);
+	ts_pk_rgb(cr, PK_RGB_TEXT);
+	ts_pk_text(cr, a->x1 + PK_TICK_LABEL_DX_PX, y, 0, 0.5, label);
+}
+
+void ts_pk_xlabel(cairo_t *cr, const struct ts_pk_axes *a, const char *s)
+{
+	ts_pk_font(cr, PK_FONT_AXIS_PX, 0);
+	ts_pk_rgb(cr, PK_RGB_TEXT);
+	ts_pk_text(cr, (a->x0 + a->x1) / 2, a->y1 + PK_XLABEL_DY_PX, 0.5, 0, s);
+}
+
 void ts_pk_ylabel(cairo_t *cr, const struct ts_pk_axes *a, double dx, const char *s)
 {
-	ts_pk_font(cr, 13, 0);
+	ts_pk_font(cr, PK_FONT_AXIS_PX, 0);
 	ts_pk_rgb(cr, PK_RGB_TEXT);
 	cairo_save(cr);
 	cairo_translate(cr, a->x0 - dx, (a->y0 + a->y1) / 2);
@@ -225,88 +281,122 @@ void ts_pk_ylabel(cairo_t *cr, const struct ts_pk_axes *a, double dx, const char
 	cairo_restore(cr);
 }
 
+void ts_pk_ylabel_right(cairo_t *cr, const struct ts_pk_axes *a, double dx, const char *s)
+{
+	ts_pk_font(cr, PK_FONT_AXIS_PX, 0);
+	ts_pk_rgb(cr, PK_RGB_TEXT);
+	cairo_save(cr);
+	cairo_translate(cr, a->x1 + dx, (a->y0 + a->y1) / 2);
+	cairo_rotate(cr, PK_PI / 2);
+	ts_pk_text(cr, 0, 0, 0.5, 0.5, s);
+	cairo_restore(cr);
+}
+
 void ts_pk_title(cairo_t *cr, double x, double w, const char *head, const char *sub)
 {
 	ts_pk_rgb(cr, PK_RGB_TEXT);
-	ts_pk_fit_font(cr, head, 18, 10, 1, w);
-	ts_pk_text(cr, x, 22, 0, 0, head);
+	ts_pk_fit_font(cr, head, TITLE_FONT_PX, TITLE_MIN_PX, 1, w);
+	ts_pk_text(cr, x, TITLE_Y_PX, 0, 0, head);
 	ts_pk_rgb(cr, PK_RGB_SUBTLE);
-	ts_pk_fit_font(cr, sub, 13, 8, 0, w);
-	ts_pk_text(cr, x, 48, 0, 0, sub);
+	ts_pk_fit_font(cr, sub, SUB_FONT_PX, SUB_MIN_PX, 0, w);
+	ts_pk_text(cr, x, SUB_Y_PX, 0, 0, sub);
+}
+
+void ts_pk_circle(cairo_t *cr, double x, double y, double r_px, unsigned colour, double width_px)
+{
+	cairo_arc(cr, x, y, r_px, 0, 2 * PK_PI);
+	ts_pk_rgb(cr, PK_RGB_WHITE);
+	cairo_fill_preserve(cr);
+	ts_pk_rgb(cr, colour);
+	cairo_set_line_width(cr, width_px);
+	cairo_stroke(cr);
+}
+
+void ts_pk_cross(cairo_t *cr, double x, double y, double half_px, double width_px)
+{
+	cairo_set_line_width(cr, width_px);
+	cairo_move_to(cr, x - half_px, y - half_px);
+	cairo_line_to(cr, x + half_px, y + half_px);
+	cairo_move_to(cr, x - half_px, y + half_px);
+	cairo_line_to(cr, x + half_px, y - half_px);
+	cairo_stroke(cr);
 }
 
 const double ts_pk_dash[2] = {7, 4};
 
+/* The swatch of @en with its left end at @x, centred on height @y. */
+static void swatch(cairo_t *cr, const struct ts_pk_legend_entry *en, double x, double y)
+{
+	const double sw = LEGEND_SWATCH_PX, half = LEGEND_BAND_HALF_PX;
+	switch (en->swatch) {
+	case PK_SWATCH_BAND:
+		/* the band's own colour over white */
+		ts_pk_rgb(cr, PK_RGB_WHITE);
+		cairo_rectangle(cr, x, y - half, sw, 2 * half);
+		cairo_fill(cr);
+		ts_pk_rgba(cr, en->colour, TS_PLOT_BAND_ALPHA);
+		cairo_rectangle(cr, x, y - half, sw, 2 * half);
+		cairo_fill(cr);
+		break;
+	case PK_SWATCH_CROSS:
+		ts_pk_cross(cr, x + sw / 2, y, LEGEND_MARKER_PX, LEGEND_CROSS_LINE_PX);
+		break;
+	case PK_SWATCH_CIRCLE:
+		ts_pk_circle(cr, x + sw / 2, y, LEGEND_MARKER_PX, en->colour, LEGEND_CIRCLE_LINE_PX);
+		break;
+	case PK_SWATCH_LINE:
+	case PK_SWATCH_DASHED:
+		if (en->swatch == PK_SWATCH_DASHED)
+			cairo_set_dash(cr, ts_pk_dash, 2, 0);
+		cairo_move_to(cr, x, y);
+		cairo_line_to(cr, x + sw, y);
+		cairo_stroke(cr);
+		cairo_set_dash(cr, NULL, 0, 0);
+		break;
+	}
+}
+
 void ts_pk_legend(cairo_t *cr, const struct ts_pk_axes *a, const struct ts_pk_legend_entry *en,
 		  size_t n, int row, int bottom_left)
 {
-	ts_pk_font(cr, 12, 0);
-	const double sw = 26, gap = 8, pad = 8, lh = 19;
+	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
+	const double sw = LEGEND_SWATCH_PX, gap = LEGEND_GAP_PX, pad = LEGEND_PAD_PX;
+	const double lh = LEGEND_LINE_PX, inset = LEGEND_INSET_PX, to_label = LEGEND_LABEL_GAP_PX;
 	double w = 0, h;
 	if (row) {
 		for (size_t i = 0; i < n; i++)
-			w += sw + 6 + ts_pk_text_width(cr, en[i].label) + (i + 1 < n ? 2 * gap : 0);
+			w += sw + to_label + ts_pk_text_width(cr, en[i].label) +
+			     (i + 1 < n ? 2 * gap : 0);
 		h = lh;
 	} else {
 		for (size_t i = 0; i < n; i++) {
-			double wi = sw + 6 + ts_pk_text_width(cr, en[i].label);
+			double wi = sw + to_label + ts_pk_text_width(cr, en[i].label);
 			if (wi > w)
 				w = wi;
 		}
 		h = lh * (double)n;
 	}
 	w += 2 * pad;
-	h += 2 * pad - 4;
-	double bx = bottom_left ? a->x0 + 10 : a->x1 - 10 - w;
-	double by = bottom_left ? a->y1 - 10 - h : a->y0 + 10;
-	bx = floor(bx) + 0.5;
-	by = floor(by) + 0.5;
-	cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+	h += 2 * pad - 2 * LEGEND_TRIM_PX;
+	double bx = bottom_left ? a->x0 + inset : a->x1 - inset - w;
+	double by = bottom_left ? a->y1 - inset - h : a->y0 + inset;
+	bx = ts_pk_crisp(bx);
+	by = ts_pk_crisp(by);
+	ts_pk_rgba(cr, PK_RGB_WHITE, LEGEND_ALPHA);
 	cairo_rectangle(cr, bx, by, floor(w), floor(h));
 	cairo_fill_preserve(cr);
-	ts_pk_rgb(cr, 0xc0c0c0);
-	cairo_set_line_width(cr, 1);
+	ts_pk_rgb(cr, RGB_LEGEND_BORDER);
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
 	cairo_stroke(cr);
-	double x = bx + pad, y = by + pad - 2 + lh / 2;
+	double x = bx + pad, y = by + pad - LEGEND_TRIM_PX + lh / 2;
 	for (size_t i = 0; i < n; i++) {
 		ts_pk_rgb(cr, en[i].colour);
 		cairo_set_line_width(cr, en[i].width);
-		if (en[i].dashed == 3) {
-			/* a band's swatch: the band's own colour over white */
-			ts_pk_rgb(cr, PK_RGB_WHITE);
-			cairo_rectangle(cr, x, y - 6, sw, 12);
-			cairo_fill(cr);
-			cairo_set_source_rgba(cr, (double)((en[i].colour >> 16) & 255) / 255.0,
-					      (double)((en[i].colour >> 8) & 255) / 255.0,
-					      (double)(en[i].colour & 255) / 255.0, TS_PLOT_BAND_ALPHA);
-			cairo_rectangle(cr, x, y - 6, sw, 12);
-			cairo_fill(cr);
-		} else if (en[i].dashed == 4) {
-			cairo_set_line_width(cr, 2);
-			cairo_move_to(cr, x + sw / 2 - 4.5, y - 4.5);
-			cairo_line_to(cr, x + sw / 2 + 4.5, y + 4.5);
-			cairo_move_to(cr, x + sw / 2 - 4.5, y + 4.5);
-			cairo_line_to(cr, x + sw / 2 + 4.5, y - 4.5);
-			cairo_stroke(cr);
-		} else if (en[i].dashed == 2) {
-			cairo_arc(cr, x + sw / 2, y, 4.5, 0, 2 * PK_PI);
-			ts_pk_rgb(cr, PK_RGB_WHITE);
-			cairo_fill_preserve(cr);
-			ts_pk_rgb(cr, en[i].colour);
-			cairo_set_line_width(cr, 1.5);
-			cairo_stroke(cr);
-		} else {
-			if (en[i].dashed)
-				cairo_set_dash(cr, ts_pk_dash, 2, 0);
-			cairo_move_to(cr, x, y);
-			cairo_line_to(cr, x + sw, y);
-			cairo_stroke(cr);
-			cairo_set_dash(cr, NULL, 0, 0);
-		}
+		swatch(cr, &en[i], x, y);
 		ts_pk_rgb(cr, PK_RGB_TEXT);
-		double tw = ts_pk_text(cr, x + sw + 6, y, 0, 0.5, en[i].label);
+		double tw = ts_pk_text(cr, x + sw + to_label, y, 0, 0.5, en[i].label);
 		if (row)
-			x += sw + 6 + tw + 2 * gap;
+			x += sw + to_label + tw + 2 * gap;
 		else
 			y += lh;
 	}

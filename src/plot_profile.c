@@ -147,7 +147,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	struct ts_pk_axes en = {L, 680, R, 830, 0, len_km, 0, 1, 0};
 	double xstep = ts_pk_nice_step(len_km, 14);
 
-	ts_pk_grid_x(cr, &sp, xstep, 0);
+	ts_pk_grid_x(cr, &sp, xstep, NULL);
 	ts_pk_grid_y(cr, &sp, vstep);
 	stop_lines(cr, &sp, rt);
 
@@ -213,7 +213,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 			bl[k].label = c->labels[k];
 			bl[k].colour = pal[k];
 			bl[k].width = 0;
-			bl[k].dashed = 3;
+			bl[k].swatch = PK_SWATCH_BAND;
 		}
 		struct ts_pk_axes below = sp;
 		below.y0 += 35;
@@ -266,7 +266,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	double gstep = ts_pk_nice_step(gmax - gmin + 2 * pad, 5);
 	gr.ymin = floor((gmin - pad) / gstep) * gstep;
 	gr.ymax = ceil((gmax + pad) / gstep) * gstep;
-	ts_pk_grid_x(cr, &gr, xstep, 0);
+	ts_pk_grid_x(cr, &gr, xstep, NULL);
 	ts_pk_grid_y(cr, &gr, gstep);
 	stop_lines(cr, &gr, rt);
 	ts_pk_clip_to(cr, &gr);
@@ -308,7 +308,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	ts_pk_ylabel(cr, &gr, 52, "gradient (" PK_PERMILLE ")");
 
 	/* curves: a bar over each, its radius above where it fits */
-	ts_pk_grid_x(cr, &cu, xstep, 0);
+	ts_pk_grid_x(cr, &cu, xstep, NULL);
 	stop_lines(cr, &cu, rt);
 	ts_pk_clip_to(cr, &cu);
 	double label_right = -1e9;
@@ -356,7 +356,7 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	en.ymax = ceil(emax * 1.08 / estep) * estep;
 	if (en.ymax <= emax)
 		en.ymax += estep;
-	ts_pk_grid_x(cr, &en, xstep, 1);
+	ts_pk_grid_x(cr, &en, xstep, ts_pk_label_number);
 	ts_pk_grid_y(cr, &en, estep);
 	stop_lines(cr, &en, rt);
 	ts_pk_clip_to(cr, &en);

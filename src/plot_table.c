@@ -124,7 +124,7 @@ static void draw_table(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay
 	}
 	a.ymin = ylo < 0 ? floor((ylo - 0.04 * yspan) / ystep) * ystep : 0;
 	a.ymax = ceil((yhi + 0.1 * yspan) / ystep) * ystep;
-	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, 12), 1);
+	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, 12), ts_pk_label_number);
 	ts_pk_grid_y(cr, &a, ystep);
 	ts_pk_font(cr, 13, 0);
 	ts_pk_rgb(cr, PK_RGB_TEXT);
@@ -208,12 +208,12 @@ static void draw_table(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay
 	struct ts_pk_legend_entry le[TS_PLOT_TABLE_MAX_CURVES + 2];
 	size_t n = 0;
 	for (size_t k = 0; k < c->ns; k++)
-		le[n++] = (struct ts_pk_legend_entry){c->s[k].label, pal[k % 8], 2.4, k >= 8};
+		le[n++] = (struct ts_pk_legend_entry){c->s[k].label, pal[k % 8], 2.4, k >= 8 ? PK_SWATCH_DASHED : PK_SWATCH_LINE};
 	if (any_start)
 		le[n++] = (struct ts_pk_legend_entry){"start-limited (starting from rest binds)",
-						TS_PLOT_RGB_START, 11, 0};
+						TS_PLOT_RGB_START, 11, PK_SWATCH_LINE};
 	if (any_none)
-		le[n++] = (struct ts_pk_legend_entry){c->none_label, PK_RGB_TEXT, 2, 4};
+		le[n++] = (struct ts_pk_legend_entry){c->none_label, PK_RGB_TEXT, 2, PK_SWATCH_CROSS};
 	ts_pk_legend(cr, &a, le, n, 0, 0);
 	cairo_restore(cr);
 	ts_pk_frame(cr, &a);
