@@ -4,10 +4,36 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "internal.h"
 #include "plot_kit.h"
+
+/* Layout in px from the top-left corner: one graph */
+#define LEFT_PX 84              /* the graph's left edge: tick labels and title left of it */
+#define RIGHT_MARGIN_PX 30
+#define RIGHT_AXIS_PX 84        /* the right margin with the wagons' axis in it */
+#define TOP_PX 72               /* room above for the title */
+#define BOTTOM_PX 720           /* room below for the tick labels and the axis title */
+#define YLABEL_DX_PX 62         /* the upright axis titles either side of the graph */
+#define X_TICKS 12              /* about this many ticks across ... */
+#define Y_TICKS 8               /* ... and up (either side) */
+/* the y scale over the cells: room for the ticks, headroom above (the
+ * legend's corner), a little room below for negative cells */
+#define Y_STEP_ROOM 1.1
+#define Y_HEADROOM 0.1
+#define Y_FOOTROOM 0.04
+#define SERIES_LINE_PX 2.4
+#define MARKER_PX 4             /* a cell's circle: radius ... */
+#define MARKER_LINE_PX 1.8      /* ... and line */
+#define NONE_HALF_PX 5          /* a cell without an answer: a cross this half-wide ... */
+#define NONE_LINE_PX 2
+#define NONE_DY_PX 6            /* ... this far above the zero line */
+#define START_BAND_PX 11        /* a start-limited stretch: a band this broad ... */
+#define START_DISC_PX 7         /* ... and a disc of this radius at each cell */
+
+/* one colour per curve, solid, then the same dashed */
+static const unsigned pal[] = TS_PLOT_RGB_TABLE;
+#define NPAL (sizeof pal / sizeof pal[0])
 
 /* One curve of a table picture: its cells in ascending x. */
 struct table_series {
@@ -50,10 +76,11 @@ static double series_y(const struct table_series *s, size_t a, double x)
  * half-way to its neighbour on each side (where that neighbour has an
  * answer), as a broad band under the curve, and a disc at each cell so an
  * isolated one shows too. */
-static void start_stretches(cairo_t *cr, const struct ts_pk_axes *a, const struct table_series *s)
+static void start_stretches(cairo_t *cr, const struct ts_pk_axes *a,
+			    const struct table_series *s)
 {
 	ts_pk_rgb(cr, TS_PLOT_RGB_START);
-	cairo_set_line_width(cr, 11);
+	cairo_set_line_width(cr, START_BAND_PX);
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
 	for (size_t i = 0; i < s->n;) {
 		if (!(s->ok[i] && s->start[i])) {
@@ -78,34 +105,33 @@ static void start_stretches(cairo_t *cr, const struct ts_pk_axes *a, const struc
 		}
 		cairo_stroke(cr);
 		for (size_t k = i; k <= b; k++) {
-			cairo_arc(cr, ts_pk_ax_x(a, s->x[k]), ts_pk_ax_y(a, s->y[k]), 7, 0, 2 * PK_PI);
+			cairo_arc(cr, ts_pk_ax_x(a, s->x[k]), ts_pk_ax_y(a, s->y[k]), START_DISC_PX, 0,
+				  2 * PK_PI);
 			cairo_fill(cr);
 		}
 		i = b + 1;
 	}
 }
 
-static void draw_table(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay)
+/* The axes of the table's cells: x over their range with a margin either
+ * side, y from 0 (or below, for negative cells) with headroom; the y step. */
+static struct ts_pk_axes table_axes(const struct table_ctx *c, double left, double right,
+				    double *ystep, int *any_start, int *any_none)
 {
-	const struct table_ctx *c = vctx;
-	static const unsigned pal[8] = TS_PLOT_RGB_TABLE;
-	const double L = 84, R = TS_PLOT_TABLE_W_PX - (c->right_per_y > 0 ? 84 : 30);
-	ts_pk_title(cr, L, R - L, c->head, c->sub);
-
 	double xlo = INFINITY, xhi = -INFINITY, ylo = 0, yhi = 0;
-	int any_start = 0, any_none = 0;
+	*any_start = *any_none = 0;
 	for (size_t k = 0; k < c->ns; k++) {
 		const struct table_series *s = &c->s[k];
 		for (size_t i = 0; i < s->n; i++) {
 			xlo = fmin(xlo, s->x[i]);
 			xhi = fmax(xhi, s->x[i]);
 			if (!s->ok[i]) {
-				any_none = 1;
+				*any_none = 1;
 				continue;
 			}
 			ylo = fmin(ylo, s->y[i]);
 			yhi = fmax(yhi, s->y[i]);
-			any_start |= s->start[i];
+			*any_start |= s->start[i];
 		}
 	}
 	double xspan = xhi - xlo, yspan = yhi - ylo;
@@ -115,105 +141,114 @@ static void draw_table(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay
 		yspan = 1;
 	/* a little headroom: the legend sits at the top right, where the
 	 * curves (falling with gradient or speed) are low */
-	double ystep = ts_pk_nice_step(yspan * 1.1, 8);
-	struct ts_pk_axes a = {L, 72, R, 720, xlo - TS_PLOT_TABLE_MARGIN * xspan,
-			 xhi + TS_PLOT_TABLE_MARGIN * xspan, 0, 0, 0};
+	*ystep = ts_pk_nice_step(yspan * Y_STEP_ROOM, Y_TICKS);
+	struct ts_pk_axes a = {left, TOP_PX, right, BOTTOM_PX, xlo - TS_PLOT_TABLE_MARGIN * xspan,
+			       xhi + TS_PLOT_TABLE_MARGIN * xspan, 0, 0, 0};
 	if (!(xhi > xlo)) {
 		a.xmin = xlo - 1;
 		a.xmax = xlo + 1;
 	}
-	a.ymin = ylo < 0 ? floor((ylo - 0.04 * yspan) / ystep) * ystep : 0;
-	a.ymax = ceil((yhi + 0.1 * yspan) / ystep) * ystep;
-	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, 12), ts_pk_label_number);
-	ts_pk_grid_y(cr, &a, ystep);
-	ts_pk_font(cr, 13, 0);
-	ts_pk_rgb(cr, PK_RGB_TEXT);
-	ts_pk_text(cr, (a.x0 + a.x1) / 2, a.y1 + 34, 0.5, 0, c->xlabel);
-	ts_pk_ylabel(cr, &a, 62, c->ylabel);
-	if (c->right_per_y > 0) {
-		/* the same scale in whole wagons at the right */
-		double rstep = ts_pk_nice_step((a.ymax - a.ymin) * c->right_per_y, 8);
-		if (rstep < 1)
-			rstep = 1;
-		ts_pk_font(cr, 12, 0);
-		for (long k = ts_pk_tick_first(a.ymin * c->right_per_y, rstep);
-		     k <= ts_pk_tick_last(a.ymax * c->right_per_y, rstep); k++) {
-			double y = floor(ts_pk_ax_y(&a, (double)k * rstep / c->right_per_y)) + 0.5;
-			ts_pk_rgb(cr, PK_RGB_FRAME);
-			cairo_set_line_width(cr, 1);
-			cairo_move_to(cr, a.x1, y);
-			cairo_line_to(cr, a.x1 + 4, y);
-			cairo_stroke(cr);
-			char buf[32];
-			ts_pk_number(buf, sizeof buf, (double)k * rstep, 0);
-			ts_pk_rgb(cr, PK_RGB_TEXT);
-			ts_pk_text(cr, a.x1 + 7, y, 0, 0.5, buf);
-		}
-		ts_pk_font(cr, 13, 0);
-		cairo_save(cr);
-		cairo_translate(cr, a.x1 + 62, (a.y0 + a.y1) / 2);
-		cairo_rotate(cr, PK_PI / 2);
-		ts_pk_text(cr, 0, 0, 0.5, 0.5, c->rlabel);
-		cairo_restore(cr);
-	}
+	a.ymin = ylo < 0 ? floor((ylo - Y_FOOTROOM * yspan) / *ystep) * *ystep : 0;
+	a.ymax = ceil((yhi + Y_HEADROOM * yspan) / *ystep) * *ystep;
+	return a;
+}
 
-	ts_pk_clip_to(cr, &a);
-	for (size_t k = 0; k < c->ns; k++)
-		start_stretches(cr, &a, &c->s[k]);
+/* The same scale in whole wagons at the right. */
+static void right_axis(cairo_t *cr, const struct ts_pk_axes *a, const struct table_ctx *c)
+{
+	double rstep = ts_pk_nice_step((a->ymax - a->ymin) * c->right_per_y, Y_TICKS);
+	if (rstep < 1)
+		rstep = 1;
+	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
+	for (long k = ts_pk_tick_first(a->ymin * c->right_per_y, rstep);
+	     k <= ts_pk_tick_last(a->ymax * c->right_per_y, rstep); k++) {
+		double y = ts_pk_crisp(ts_pk_ax_y(a, (double)k * rstep / c->right_per_y));
+		char buf[32];
+		ts_pk_number(buf, sizeof buf, (double)k * rstep, 0);
+		ts_pk_tick_right(cr, a, y, buf);
+	}
+	ts_pk_ylabel_right(cr, a, YLABEL_DX_PX, c->rlabel);
+}
+
+/* Each series as a line through its cells with an answer, solid, then
+ * dashed from the palette's second round. */
+static void series_lines(cairo_t *cr, const struct ts_pk_axes *a, const struct table_ctx *c)
+{
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
 	for (size_t k = 0; k < c->ns; k++) {
 		const struct table_series *s = &c->s[k];
-		ts_pk_rgb(cr, pal[k % 8]);
-		cairo_set_line_width(cr, 2.4);
-		if (k >= 8)
+		ts_pk_rgb(cr, pal[k % NPAL]);
+		cairo_set_line_width(cr, SERIES_LINE_PX);
+		if (k >= NPAL)
 			cairo_set_dash(cr, ts_pk_dash, 2, 0);
 		for (size_t i = 0; i < s->n; i++) {
 			if (!s->ok[i])
 				continue;
 			if (i > 0 && s->ok[i - 1])
-				cairo_line_to(cr, ts_pk_ax_x(&a, s->x[i]), ts_pk_ax_y(&a, s->y[i]));
+				cairo_line_to(cr, ts_pk_ax_x(a, s->x[i]), ts_pk_ax_y(a, s->y[i]));
 			else
-				cairo_move_to(cr, ts_pk_ax_x(&a, s->x[i]), ts_pk_ax_y(&a, s->y[i]));
+				cairo_move_to(cr, ts_pk_ax_x(a, s->x[i]), ts_pk_ax_y(a, s->y[i]));
 		}
 		cairo_stroke(cr);
 		cairo_set_dash(cr, NULL, 0, 0);
 	}
 	cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-	/* markers over all curves: a circle at each answer, a cross on the
-	 * zero line where there is none */
+}
+
+/* Markers over all curves: a circle at each answer, a cross on the zero
+ * line where there is none. */
+static void series_markers(cairo_t *cr, const struct ts_pk_axes *a, const struct table_ctx *c)
+{
 	for (size_t k = 0; k < c->ns; k++) {
 		const struct table_series *s = &c->s[k];
 		for (size_t i = 0; i < s->n; i++) {
-			double x = ts_pk_ax_x(&a, s->x[i]);
+			double x = ts_pk_ax_x(a, s->x[i]);
 			if (!s->ok[i]) {
 				/* just above the zero line, so the frame does not cut it */
-				double y = ts_pk_ax_y(&a, 0) - 6;
-				ts_pk_rgb(cr, pal[k % 8]);
-				cairo_set_line_width(cr, 2);
-				cairo_move_to(cr, x - 5, y - 5);
-				cairo_line_to(cr, x + 5, y + 5);
-				cairo_move_to(cr, x - 5, y + 5);
-				cairo_line_to(cr, x + 5, y - 5);
-				cairo_stroke(cr);
+				ts_pk_rgb(cr, pal[k % NPAL]);
+				ts_pk_cross(cr, x, ts_pk_ax_y(a, 0) - NONE_DY_PX, NONE_HALF_PX,
+					    NONE_LINE_PX);
 				continue;
 			}
-			cairo_arc(cr, x, ts_pk_ax_y(&a, s->y[i]), 4, 0, 2 * PK_PI);
-			ts_pk_rgb(cr, PK_RGB_WHITE);
-			cairo_fill_preserve(cr);
-			ts_pk_rgb(cr, pal[k % 8]);
-			cairo_set_line_width(cr, 1.8);
-			cairo_stroke(cr);
+			ts_pk_circle(cr, x, ts_pk_ax_y(a, s->y[i]), MARKER_PX, pal[k % NPAL],
+				     MARKER_LINE_PX);
 		}
 	}
+}
+
+static void draw_table(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay)
+{
+	const struct table_ctx *c = vctx;
+	const double L = LEFT_PX;
+	const double R = TS_PLOT_TABLE_W_PX - (c->right_per_y > 0 ? RIGHT_AXIS_PX : RIGHT_MARGIN_PX);
+	ts_pk_title(cr, L, R - L, c->head, c->sub);
+	double ystep;
+	int any_start, any_none;
+	struct ts_pk_axes a = table_axes(c, L, R, &ystep, &any_start, &any_none);
+	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, X_TICKS), ts_pk_label_number);
+	ts_pk_grid_y(cr, &a, ystep);
+	ts_pk_xlabel(cr, &a, c->xlabel);
+	ts_pk_ylabel(cr, &a, YLABEL_DX_PX, c->ylabel);
+	if (c->right_per_y > 0)
+		right_axis(cr, &a, c);
+
+	ts_pk_clip_to(cr, &a);
+	for (size_t k = 0; k < c->ns; k++)
+		start_stretches(cr, &a, &c->s[k]);
+	series_lines(cr, &a, c);
+	series_markers(cr, &a, c);
 	struct ts_pk_legend_entry le[TS_PLOT_TABLE_MAX_CURVES + 2];
 	size_t n = 0;
 	for (size_t k = 0; k < c->ns; k++)
-		le[n++] = (struct ts_pk_legend_entry){c->s[k].label, pal[k % 8], 2.4, k >= 8 ? PK_SWATCH_DASHED : PK_SWATCH_LINE};
+		le[n++] = (struct ts_pk_legend_entry){c->s[k].label, pal[k % NPAL], SERIES_LINE_PX,
+						      k >= NPAL ? PK_SWATCH_DASHED : PK_SWATCH_LINE};
 	if (any_start)
 		le[n++] = (struct ts_pk_legend_entry){"start-limited (starting from rest binds)",
-						TS_PLOT_RGB_START, 11, PK_SWATCH_LINE};
+						      TS_PLOT_RGB_START, START_BAND_PX,
+						      PK_SWATCH_LINE};
 	if (any_none)
-		le[n++] = (struct ts_pk_legend_entry){c->none_label, PK_RGB_TEXT, 2, PK_SWATCH_CROSS};
+		le[n++] = (struct ts_pk_legend_entry){c->none_label, PK_RGB_TEXT, NONE_LINE_PX,
+						      PK_SWATCH_CROSS};
 	ts_pk_legend(cr, &a, le, n, 0, 0);
 	cairo_restore(cr);
 	ts_pk_frame(cr, &a);
@@ -259,7 +294,8 @@ enum ts_status ts_plot_maxload_table(const char *path, const struct ts_maxload_t
 			: none == 3 ? "the locomotives alone cannot hold the speed or start"
 				    : "the locomotives alone cannot hold the speed";
 	c->right_per_y = t->wagon_gross_kg > 0 ? 1000 / t->wagon_gross_kg : 0;
-	snprintf(c->rlabel, sizeof c->rlabel, "fully loaded wagons (%.1f t)", t->wagon_gross_kg / 1000);
+	snprintf(c->rlabel, sizeof c->rlabel, "fully loaded wagons (%.1f t)",
+		 t->wagon_gross_kg / 1000);
 	c->ns = t->nspeeds;
 	size_t idx[TS_OPT_TABLE_MAX];
 	ascending(t->gradients_permille, t->ngradients, idx);
@@ -275,8 +311,8 @@ enum ts_status ts_plot_maxload_table(const char *path, const struct ts_maxload_t
 			s->start[k] = cell->hauls && cell->res.limited_by == TS_BIND_START;
 		}
 	}
-	enum ts_status st = ts_pk_render(path, TS_PLOT_TABLE_W_PX, TS_PLOT_TABLE_H_PX, draw_table, c,
-				   layout, tmps, e);
+	enum ts_status st = ts_pk_render(path, TS_PLOT_TABLE_W_PX, TS_PLOT_TABLE_H_PX, draw_table,
+					 c, layout, tmps, e);
 	free(c);
 	return st;
 }
@@ -316,8 +352,8 @@ enum ts_status ts_plot_maxgrade_table(const char *path, const struct ts_maxgrade
 		s->ok[k] = cell->found;
 		s->start[k] = cell->found && cell->res.limited_by == TS_BIND_START;
 	}
-	enum ts_status st = ts_pk_render(path, TS_PLOT_TABLE_W_PX, TS_PLOT_TABLE_H_PX, draw_table, c,
-				   layout, tmps, e);
+	enum ts_status st = ts_pk_render(path, TS_PLOT_TABLE_W_PX, TS_PLOT_TABLE_H_PX, draw_table,
+					 c, layout, tmps, e);
 	free(c);
 	return st;
 }
