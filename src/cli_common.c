@@ -119,7 +119,7 @@ int cli_quantity(const char *cmd, const char *opt, const char *arg, enum ts_quan
 	return 0;
 }
 
-/* The ranges of the file fields (route.c, stock.c veh_ranges): a speed
+/* The ranges of the file fields (route.c, vehicle.c veh_ranges): a speed
  * limit more than 0 and at most 600 km/h, a vehicle's max_speed at most 1000
  * km/h, a gradient within 100 permille, a curve's radius and a route's
  * length from the 1 mm resolution to 20000 km; a running time within the

@@ -141,7 +141,7 @@ enum ts_status ts_import_reparse(const struct ts_ydoc *d, enum ts_format f, stru
 enum ts_status ts_route_read_doc(const struct ts_ydoc *d, struct ts_route **out,
 				 struct ts_err *e);
 /** The train of train file document @d, trainsim or railtoolkit or OSRD
- * rolling stock, its ids looked up in @stock (stock.c); *@out NULL on
+ * rolling stock, its ids looked up in @stock (train.c); *@out NULL on
  * failure. */
 enum ts_status ts_train_read_doc(struct ts_stock *stock, const struct ts_ydoc *d,
 				 struct ts_train **out, struct ts_err *e);
