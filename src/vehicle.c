@@ -491,23 +491,13 @@ static const char *base_name(const char *path, char *buf, size_t len)
 
 static const char *const kind_names[] = {"locomotive", "multiple_unit", "coach", "wagon", NULL};
 
-enum ts_status ts_vehicle_read(const struct ts_ydoc *d, const struct ts_ynode *r, int id_is_file,
-				struct ts_vehicle *v, struct ts_err *e)
+/* id, name, source and kind of vehicle @r; @id_is_file as for ts_vehicle_read */
+static enum ts_status read_identity(const struct ts_ydoc *d, const struct ts_ynode *r,
+				    int id_is_file, struct ts_vehicle *v, struct ts_err *e)
 {
-	static const char *const keys[] = {
-		"id", "name", "kind", "source", "mass", "load", "loaded_mass", "axles",
-		"driven_axles", "adhesive_mass", "max_axle_load", "length", "max_speed",
-		"rotating_mass_factor", "resistance", "starting_resistance", "traction", "adhesion",
-		"auxiliary_power", "braking", "regenerative_braking", "suspension", NULL};
 	const struct ts_ynode *n;
 	const char *what = "vehicle";
-	if (!r)
-		return ts_err_at(e, TS_ERR_INPUT, d->file, 1, 1,
-				 "file is empty (expected a vehicle: id, name, kind, mass, ...)");
-	enum ts_status st = ts_y_keys(d, r, what, keys, e);
-	if (st)
-		return st;
-
+	enum ts_status st;
 	if ((st = ts_y_need(d, r, what, "id", &n, e)) ||
 	    (st = ts_y_string(d, n, "id", v->id, sizeof v->id, e)))
 		return st;
@@ -541,9 +531,23 @@ enum ts_status ts_vehicle_read(const struct ts_ydoc *d, const struct ts_ynode *r
 				 dym ? "'?)" : "");
 	}
 	v->kind = (enum ts_kind)k;
-	int powered = v->kind == TS_KIND_LOCOMOTIVE || v->kind == TS_KIND_MULTIPLE_UNIT;
+	return TS_OK;
+}
 
-	/* masses */
+/* a locomotive or a multiple unit */
+static int traction_unit(const struct ts_vehicle *v)
+{
+	return v->kind == TS_KIND_LOCOMOTIVE || v->kind == TS_KIND_MULTIPLE_UNIT;
+}
+
+/* the masses and axles of vehicle @r, its kind known */
+static enum ts_status read_masses(const struct ts_ydoc *d, const struct ts_ynode *r,
+				  struct ts_vehicle *v, struct ts_err *e)
+{
+	const struct ts_ynode *n;
+	const char *what = "vehicle", *kind = ts_kind_name(v->kind);
+	int powered = traction_unit(v);
+	enum ts_status st;
 	if ((st = veh_req_q(d, r, what, "mass", TS_Q_MASS, 1, &v->tare_mass_kg, e)))
 		return st;
 	v->mass_kg = v->tare_mass_kg;
@@ -601,6 +605,27 @@ enum ts_status ts_vehicle_read(const struct ts_ydoc *d, const struct ts_ynode *r
 					 "running mass %.1f t exceeds %ld axles x %s = %.1f t",
 					 v->mass_kg / 1000, v->axles, n->str, gross / 1000);
 	}
+	return TS_OK;
+}
+
+enum ts_status ts_vehicle_read(const struct ts_ydoc *d, const struct ts_ynode *r, int id_is_file,
+				struct ts_vehicle *v, struct ts_err *e)
+{
+	static const char *const keys[] = {
+		"id", "name", "kind", "source", "mass", "load", "loaded_mass", "axles",
+		"driven_axles", "adhesive_mass", "max_axle_load", "length", "max_speed",
+		"rotating_mass_factor", "resistance", "starting_resistance", "traction", "adhesion",
+		"auxiliary_power", "braking", "regenerative_braking", "suspension", NULL};
+	const struct ts_ynode *n;
+	const char *what = "vehicle";
+	if (!r)
+		return ts_err_at(e, TS_ERR_INPUT, d->file, 1, 1,
+				 "file is empty (expected a vehicle: id, name, kind, mass, ...)");
+	enum ts_status st = ts_y_keys(d, r, what, keys, e);
+	if (st || (st = read_identity(d, r, id_is_file, v, e)) || (st = read_masses(d, r, v, e)))
+		return st;
+	int powered = traction_unit(v);
+	const char *kind = ts_kind_name(v->kind);
 	if ((st = veh_req_q(d, r, what, "length", TS_Q_LENGTH, 1, &v->length_m, e)) ||
 	    (st = veh_req_q(d, r, what, "max_speed", TS_Q_SPEED, 1, &v->max_speed_mps, e)))
 		return st;
