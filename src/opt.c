@@ -29,18 +29,17 @@
  * answer is checked against every constraint again: an algorithm that
  * dropped the constraints would be caught here.  A simulation that fails for
  * a reason other than the physics (the solver, memory) stops the search
- * with nlopt_force_stop and its message is kept. */
+ * (opt_cobyla.c) and its message is kept. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <nlopt.h>
-
 #include "internal.h"
+#include "opt_cobyla.h"
 #include "trainsim/opt.h"
 
-#define MAXC 4
+#define MAXC TS_COBYLA_MAXC
 #define V_REF_MPS 10.0
 
 const char *ts_bind_name(enum ts_bind b)
@@ -59,7 +58,6 @@ struct search {
 	int have;
 	double last_x, m[MAXC];
 	int evals;
-	nlopt_opt opt;
 	struct ts_err *e;
 	enum ts_status st;     /* a failure inside an evaluation */
 	/* the bracket the evaluations have shown: the largest feasible x and the
@@ -95,26 +93,20 @@ static int ensure(struct search *s, double x)
 	return 0;
 }
 
-static double objective(unsigned n, const double *x, double *grad, void *data)
+static int objective(const double *x, double *value, void *data)
 {
-	(void)n;
 	(void)data;
-	if (grad)
-		grad[0] = 1;
-	return x[0];
+	*value = x[0];
+	return 0;
 }
 
-static double constraint(unsigned n, const double *x, double *grad, void *data)
+static int constraint(const double *x, double *value, void *data)
 {
-	(void)n;
 	struct cons *c = data;
-	if (grad)
-		grad[0] = 0;
-	if (ensure(c->s, x[0])) {
-		nlopt_force_stop(c->s->opt);
-		return HUGE_VAL;
-	}
-	return c->s->m[c->k];
+	if (ensure(c->s, x[0]))
+		return -1;
+	*value = c->s->m[c->k];
+	return 0;
 }
 
 static int feasible(const double *m, int nm)
@@ -129,41 +121,29 @@ static int feasible(const double *m, int nm)
 static enum ts_status maximize(struct search *s, double lo, double hi, double x0,
 			       const struct ts_opt_opts *oo, double *xbest, struct ts_err *e)
 {
-	s->opt = nlopt_create(NLOPT_LN_COBYLA, 1);
-	if (!s->opt)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
 	struct cons c[MAXC];
-	nlopt_result rc = nlopt_set_lower_bounds1(s->opt, lo);
-	if (rc > 0)
-		rc = nlopt_set_upper_bounds1(s->opt, hi);
-	if (rc > 0)
-		rc = nlopt_set_max_objective(s->opt, objective, NULL);
-	for (int k = 0; rc > 0 && k < s->nm; k++) {
+	struct ts_cobyla p = {.n = 1, .lo = lo, .hi = hi, .maximize = 1, .objective = objective,
+			      .ncons = s->nm, .rules = TS_COBYLA_XTOL_REL | TS_COBYLA_XTOL_ABS,
+			      .xtol_rel = oo->xtol_rel, .xtol_abs = 1e-12,
+			      .max_evals = oo->max_evals, .initial_step = (hi - lo) / 4};
+	for (int k = 0; k < s->nm; k++) {
 		c[k].s = s;
 		c[k].k = k;
-		rc = nlopt_add_inequality_constraint(s->opt, constraint, &c[k], 0);
-	}
-	if (rc > 0)
-		rc = nlopt_set_xtol_rel(s->opt, oo->xtol_rel);
-	if (rc > 0)
-		rc = nlopt_set_xtol_abs1(s->opt, 1e-12);
-	if (rc > 0)
-		rc = nlopt_set_maxeval(s->opt, oo->max_evals);
-	if (rc > 0)
-		rc = nlopt_set_initial_step1(s->opt, (hi - lo) / 4);
-	if (rc < 0) {
-		nlopt_destroy(s->opt);
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the problem's setup (code %d)", (int)rc);
+		p.cons[k] = constraint;
+		p.cons_data[k] = &c[k];
 	}
 	double x = x0 < lo ? lo : x0 > hi ? hi : x0, f;
-	rc = nlopt_optimize(s->opt, &x, &f);
-	nlopt_destroy(s->opt);
-	s->opt = NULL;
-	if (rc == NLOPT_FORCED_STOP && s->st)
+	int rc;
+	enum ts_cobyla_end end = ts_cobyla_run(&p, &x, &f, &rc);
+	if (end == TS_COBYLA_NOMEM)
+		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
+	if (end == TS_COBYLA_SETUP)
+		return ts_err_set(e, TS_ERR_SOLVER,
+				  "NLopt: COBYLA rejected the problem's setup (code %d)", rc);
+	if (end == TS_COBYLA_STOPPED && s->st)
 		return s->st; /* the evaluation's own message is in @e */
-	if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED)
-		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed (code %d)", (int)rc);
+	if (end != TS_COBYLA_DONE)
+		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed (code %d)", rc);
 	/* Check the answer against every constraint.  Where the margins are
 	 * not monotone (a failure moving from one stop to another) COBYLA may end
 	 * outside, or short of the boundary: then the bracket its evaluations
@@ -174,7 +154,7 @@ static enum ts_status maximize(struct search *s, double lo, double hi, double x0
 		if (!(s->feas >= lo) || !(s->infeas <= hi))
 			return ts_err_set(e, TS_ERR_SOLVER,
 					  "NLopt: COBYLA ended on an infeasible point (code %d) and no "
-					  "feasible point is known", (int)rc);
+					  "feasible point is known", rc);
 		double a = s->feas, b = s->infeas;
 		for (int i = 0; i < 200 && b - a > oo->xtol_rel * (fabs(a) + 1e-9); i++) {
 			double mid = (a + b) / 2;
@@ -191,7 +171,7 @@ static enum ts_status maximize(struct search *s, double lo, double hi, double x0
 		return s->st;
 	if (!feasible(s->m, s->nm))
 		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA ended on an infeasible point (code %d)", (int)rc);
+				  "NLopt: COBYLA ended on an infeasible point (code %d)", rc);
 	*xbest = x;
 	return TS_OK;
 }
@@ -344,7 +324,7 @@ static enum ts_status steady_answer(const struct ts_train *base, const struct ts
 			   .radius_m = radius_m, .start = oo->start,
 			   .accel_mps2 = load_start_accel(oo, NULL, base, w)};
 	int nm = oo->start ? 2 : 1;
-	struct search s = {&q, eval_load_steady, nm, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_load_steady, nm, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 	double m0[MAXC];
 	enum ts_status st = eval_load_steady(&q, 0, m0, e);
 	if (st)
@@ -429,7 +409,7 @@ static enum ts_status grade_search(struct steady *q,
 				   const struct ts_opt_opts *oo, double *g, int *evals, int *bound,
 				   struct ts_err *e)
 {
-	struct search s = {q, eval, 1, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {q, eval, 1, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 	double m;
 	*bound = 0;
 	eval(q, -GRADE_MAX_PERMILLE, &m, e);
@@ -723,7 +703,7 @@ enum ts_status ts_opt_maxload_route(struct ts_stock *stock, const char *locos, c
 	q.k_min = so->min_speed_mps > 0 ? q.ncons++ : -1;
 	q.k_time = max_time_s > 0 ? q.ncons++ : -1;
 	q.k_start = q.ncons++;
-	struct search s = {&q, eval_load_route, q.ncons, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_load_route, q.ncons, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 
 	double m[MAXC];
 	double hi = 0, x = 0;
@@ -875,7 +855,7 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 		q.route.ncurves = 1;
 		q.route.curves = q.curve;
 	}
-	struct search s = {&q, eval_bank, 1, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_bank, 1, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 
 	/* bounds: what the train holds at the minimum speed (feasible for any
 	 * length) up to that plus the kinetic energy spent over the bank */
@@ -934,7 +914,6 @@ struct eco {
 	int evals;
 	struct ts_err *e;
 	enum ts_status st;
-	nlopt_opt opt;
 	/* the last evaluation */
 	int have;
 	double p[2], T, E;
@@ -1003,32 +982,26 @@ static int eco_eval(struct eco *q, const double *p)
 	return 0;
 }
 
-static double eco_objective(unsigned n, const double *p, double *grad, void *data)
+static int eco_objective(const double *p, double *value, void *data)
 {
-	(void)n;
-	(void)grad;
 	struct eco *q = data;
-	if (eco_eval(q, p)) {
-		nlopt_force_stop(q->opt);
-		return HUGE_VAL;
-	}
-	return q->ok ? q->E / q->e_min_J : 1;
+	if (eco_eval(q, p))
+		return -1;
+	*value = q->ok ? q->E / q->e_min_J : 1;
+	return 0;
 }
 
 #define ECO_MARGIN_S 0.01
 
-static double eco_constraint(unsigned n, const double *p, double *grad, void *data)
+static int eco_constraint(const double *p, double *value, void *data)
 {
-	(void)n;
-	(void)grad;
 	struct eco *q = data;
-	if (eco_eval(q, p)) {
-		nlopt_force_stop(q->opt);
-		return HUGE_VAL;
-	}
+	if (eco_eval(q, p))
+		return -1;
 	/* a hundredth of a second inside the schedule: COBYLA ends on the
 	 * constraint's boundary, a few milliseconds either side of it */
-	return q->ok ? (q->T - (q->scheduled_s - ECO_MARGIN_S)) / q->scheduled_s : 1;
+	*value = q->ok ? (q->T - (q->scheduled_s - ECO_MARGIN_S)) / q->scheduled_s : 1;
+	return 0;
 }
 
 /* The two heuristics: one parameter x, bisected for the smallest x whose
@@ -1157,37 +1130,25 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 	}
 	for (int k = 0; k < 2; k++)
 		p[k] = p[k] < 0 ? 0 : p[k] > 1 ? 1 : p[k];
-	q.opt = nlopt_create(NLOPT_LN_COBYLA, 2);
-	if (!q.opt)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
-	nlopt_result rc = nlopt_set_lower_bounds1(q.opt, 0);
-	if (rc > 0)
-		rc = nlopt_set_upper_bounds1(q.opt, 1);
-	if (rc > 0)
-		rc = nlopt_set_min_objective(q.opt, eco_objective, &q);
-	if (rc > 0)
-		rc = nlopt_add_inequality_constraint(q.opt, eco_constraint, &q, 0);
-	if (rc > 0)
-		rc = nlopt_set_xtol_abs1(q.opt, 1e-5);
-	if (rc > 0)
-		rc = nlopt_set_ftol_rel(q.opt, 1e-6);
-	if (rc > 0)
-		rc = nlopt_set_maxeval(q.opt, oo->max_evals < 200 ? oo->max_evals : 200);
-	if (rc > 0)
-		rc = nlopt_set_initial_step1(q.opt, 0.05);
-	if (rc < 0) {
-		nlopt_destroy(q.opt);
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", (int)rc);
-	}
+	struct ts_cobyla cp = {.n = 2, .lo = 0, .hi = 1, .objective = eco_objective,
+			       .objective_data = &q, .ncons = 1, .cons = {eco_constraint},
+			       .cons_data = {&q}, .rules = TS_COBYLA_XTOL_ABS | TS_COBYLA_FTOL_REL,
+			       .xtol_abs = 1e-5, .ftol_rel = 1e-6,
+			       .max_evals = oo->max_evals < 200 ? oo->max_evals : 200,
+			       .initial_step = 0.05};
 	double f;
-	rc = nlopt_optimize(q.opt, p, &f);
-	nlopt_destroy(q.opt);
-	if (rc == NLOPT_FORCED_STOP && q.st)
+	int rc;
+	enum ts_cobyla_end end = ts_cobyla_run(&cp, p, &f, &rc);
+	if (end == TS_COBYLA_NOMEM)
+		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
+	if (end == TS_COBYLA_SETUP)
+		return ts_err_set(e, TS_ERR_SOLVER,
+				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", rc);
+	if (end == TS_COBYLA_STOPPED && q.st)
 		return q.st;
-	if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED)
+	if (end != TS_COBYLA_DONE)
 		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed on eco driving (code %d)",
-				  (int)rc);
+				  rc);
 	/* the answer, simulated again and checked: on time, and better */
 	q.have = 0;
 	if (eco_eval(&q, p))
