@@ -184,6 +184,72 @@ static enum ts_status bisect_on_time(const struct heuristic *h,
 	return TS_OK;
 }
 
+/* (3) of ts_opt_eco_section: COBYLA over p = (cruise speed, coasting
+ * point) from the better heuristic of @out; the answer into @p, simulated
+ * again, so that @q holds its run. */
+static enum ts_status cobyla_drive(struct eco *q, const struct ts_eco_section *out,
+				   const struct ts_opt_opts *oo, double p[2])
+{
+	struct ts_err *e = q->e;
+	double scheduled_s = q->scheduled_s;
+	const struct ts_drive *start = out->energy_mareco_J <= out->energy_linear_J &&
+						       out->mareco.cruise_mps > 0
+					       ? &out->mareco
+					       : NULL;
+	p[0] = p[1] = 1;
+	if (start) {
+		p[0] = (start->cruise_mps - q->v_lo) / (q->v_hi - q->v_lo);
+		p[1] = (start->coast_from_m - q->s0) / (q->s1 - q->s0);
+	} else if (out->linear.ceiling_scale < 1) {
+		/* no coasting, cruise at the scaled top speed */
+		p[0] = (out->linear.ceiling_scale * q->v_hi - q->v_lo) / (q->v_hi - q->v_lo);
+		p[1] = 1;
+	}
+	for (int k = 0; k < 2; k++)
+		p[k] = p[k] < 0 ? 0 : p[k] > 1 ? 1 : p[k];
+	struct ts_cobyla cp = {.n = 2, .lo = 0, .hi = 1, .objective = eco_objective,
+			       .objective_data = q, .ncons = 1, .cons = {eco_constraint},
+			       .cons_data = {q}, .rules = TS_COBYLA_XTOL_ABS | TS_COBYLA_FTOL_REL,
+			       .xtol_abs = 1e-5, .ftol_rel = 1e-6,
+			       .max_evals = oo->max_evals < 200 ? oo->max_evals : 200,
+			       .initial_step = 0.05};
+	double f;
+	int rc;
+	enum ts_cobyla_end end = ts_cobyla_run(&cp, p, &f, &rc);
+	if (end == TS_COBYLA_NOMEM)
+		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
+	if (end == TS_COBYLA_SETUP)
+		return ts_err_set(e, TS_ERR_SOLVER,
+				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", rc);
+	if (end == TS_COBYLA_STOPPED && q->st)
+		return q->st;
+	if (end != TS_COBYLA_DONE)
+		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed on eco driving (code %d)",
+				  rc);
+	/* the answer, simulated again and checked: on time, and better */
+	q->have = 0;
+	if (eco_eval(q, p))
+		return q->st;
+	if (q->ok && q->T > scheduled_s && p[0] < 1) {
+		/* still late by a hair: the lowest faster cruise on time (bisection) */
+		double lo = p[0], hi = 1, pk[2] = {1, p[1]};
+		for (int it = 0; it < 40 && hi - lo > 1e-7; it++) {
+			pk[0] = (lo + hi) / 2;
+			if (eco_eval(q, pk))
+				return q->st;
+			if (q->ok && q->T <= scheduled_s)
+				hi = pk[0];
+			else
+				lo = pk[0];
+		}
+		p[0] = hi;
+		q->have = 0;
+		if (eco_eval(q, p))
+			return q->st;
+	}
+	return TS_OK;
+}
+
 enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *route,
 				  const struct ts_train *train, size_t i, double scheduled_s,
 				  const struct ts_opt_opts *oo, struct ts_eco_section *out,
@@ -243,61 +309,9 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 				 &out->mareco_s, &out->energy_mareco_J)))
 		return st;
 	/* (3) COBYLA over (cruise speed, coasting point), from the better heuristic */
-	const struct ts_drive *start = out->energy_mareco_J <= out->energy_linear_J &&
-						       out->mareco.cruise_mps > 0
-					       ? &out->mareco
-					       : NULL;
-	double p[2] = {1, 1};
-	if (start) {
-		p[0] = (start->cruise_mps - q.v_lo) / (q.v_hi - q.v_lo);
-		p[1] = (start->coast_from_m - q.s0) / (q.s1 - q.s0);
-	} else if (out->linear.ceiling_scale < 1) {
-		/* no coasting, cruise at the scaled top speed */
-		p[0] = (out->linear.ceiling_scale * q.v_hi - q.v_lo) / (q.v_hi - q.v_lo);
-		p[1] = 1;
-	}
-	for (int k = 0; k < 2; k++)
-		p[k] = p[k] < 0 ? 0 : p[k] > 1 ? 1 : p[k];
-	struct ts_cobyla cp = {.n = 2, .lo = 0, .hi = 1, .objective = eco_objective,
-			       .objective_data = &q, .ncons = 1, .cons = {eco_constraint},
-			       .cons_data = {&q}, .rules = TS_COBYLA_XTOL_ABS | TS_COBYLA_FTOL_REL,
-			       .xtol_abs = 1e-5, .ftol_rel = 1e-6,
-			       .max_evals = oo->max_evals < 200 ? oo->max_evals : 200,
-			       .initial_step = 0.05};
-	double f;
-	int rc;
-	enum ts_cobyla_end end = ts_cobyla_run(&cp, p, &f, &rc);
-	if (end == TS_COBYLA_NOMEM)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
-	if (end == TS_COBYLA_SETUP)
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", rc);
-	if (end == TS_COBYLA_STOPPED && q.st)
-		return q.st;
-	if (end != TS_COBYLA_DONE)
-		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed on eco driving (code %d)",
-				  rc);
-	/* the answer, simulated again and checked: on time, and better */
-	q.have = 0;
-	if (eco_eval(&q, p))
-		return q.st;
-	if (q.ok && q.T > scheduled_s && p[0] < 1) {
-		/* still late by a hair: the lowest faster cruise on time (bisection) */
-		double lo = p[0], hi = 1, pk[2] = {1, p[1]};
-		for (int it = 0; it < 40 && hi - lo > 1e-7; it++) {
-			pk[0] = (lo + hi) / 2;
-			if (eco_eval(&q, pk))
-				return q.st;
-			if (q.ok && q.T <= scheduled_s)
-				hi = pk[0];
-			else
-				lo = pk[0];
-		}
-		p[0] = hi;
-		q.have = 0;
-		if (eco_eval(&q, p))
-			return q.st;
-	}
+	double p[2];
+	if ((st = cobyla_drive(&q, out, oo, p)))
+		return st;
 	struct ts_drive nd;
 	drive_from(&q, p, &nd);
 	out->eco_method = "minimum";
