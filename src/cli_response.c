@@ -342,6 +342,82 @@ static void text_loads(struct ts_buf *b, const char *label, const struct ts_dyn_
 		      l->acc_max_at_m / 1000, lost);
 }
 
+/* The vehicle of a run: --vehicle, or the train's first with a suspension
+ * block, into *@veh, and the length of the train ahead of it into *@ahead;
+ * 0, or a message printed and its exit status. */
+static int run_vehicle(const struct cli_dyn *a, const struct ts_train *t,
+		       const struct ts_vehicle **veh, double *ahead, struct ts_err *e)
+{
+	size_t g = 0;
+	*ahead = 0;
+	for (; g < t->ngroups; g++) {
+		const struct ts_vehicle *v = t->groups[g].v;
+		if (a->vehicle ? !strcmp(v->id, a->vehicle) : v->suspension.present)
+			break;
+		*ahead += t->groups[g].count * v->length_m;
+	}
+	if (g == t->ngroups) {
+		if (a->vehicle)
+			return cli_usage("response", "vehicle '%s' is not in train '%s'", a->vehicle,
+					 t->spec);
+		ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block "
+					    "(body_mass, pitch_inertia, unsprung_mass, front, rear)",
+			   t->spec);
+		return cli_fail(e);
+	}
+	*veh = t->groups[g].v;
+	return 0;
+}
+
+/* The loads of a run into @b, as JSON (--json) or text. */
+static void run_report(struct ts_buf *b, const struct cli_dyn *a, const struct ts_route *rt,
+		       const struct ts_train *t, const struct ts_vehicle *veh, double behind,
+		       const struct built *pr, const struct ts_dyn_course_result *cr)
+{
+	int nw = a->dof2 ? 2 : 1;
+	if (a->c.json) {
+		struct ts_json j;
+		ts_json_init(&j, b);
+		ts_json_open(&j, NULL, '{');
+		ts_json_str(&j, "route", rt->name);
+		ts_json_str(&j, "train", t->spec);
+		ts_json_str(&j, "vehicle", veh->id);
+		ts_json_str(&j, "model", a->dof2 ? "2dof" : "1dof");
+		ts_json_num(&j, "front_wheelset_behind_head_m", behind);
+		describe_profile(NULL, &j, a, pr);
+		for (int i = 0; i < nw; i++) {
+			char k[40];
+			snprintf(k, sizeof k, "q%d_static_kn", i + 1);
+			ts_json_num(&j, k, cr->q_static_N[i] / 1000);
+		}
+		ts_json_num(&j, "bin_m", a->bin);
+		json_loads(&j, "overall", &cr->all);
+		ts_json_open(&j, "stretches", '[');
+		for (size_t k = 0; k < cr->nbins; k++)
+			json_loads(&j, NULL, &cr->bins[k]);
+		ts_json_close(&j, ']');
+		ts_json_int(&j, "samples", cr->samples);
+		ts_json_int(&j, "integrator_steps", cr->steps);
+		ts_json_close(&j, '}');
+	} else {
+		ts_buf_printf(b, "route          %s\n", rt->name);
+		ts_buf_printf(b, "train          %s\n", t->spec);
+		ts_buf_printf(b, "vehicle        %s, %s model, front wheelset %.2f m behind the "
+				  "head\n", veh->id, a->dof2 ? "2-DOF" : "1-DOF", behind);
+		describe_profile(b, NULL, a, pr);
+		ts_buf_printf(b, "static loads   %.2f kN", cr->q_static_N[0] / 1000);
+		if (nw > 1)
+			ts_buf_printf(b, " (1), %.2f kN (2)", cr->q_static_N[1] / 1000);
+		ts_buf_printf(b, "\n\n%-17s%6s %6s %12s %8s %12s %8s %7s %7s %8s %s\n", "stretch km",
+			      "v min", "v max", "Q max kN ws", "at km", "Q min kN ws", "at km", "factor",
+			      "acc", "at km", "contact lost km");
+		for (size_t k = 0; k < cr->nbins; k++)
+			text_loads(b, NULL, &cr->bins[k]);
+		text_loads(b, "all", &cr->all);
+		ts_buf_printf(b, "(speeds km/h, body acceleration m/s2 at its centre; ws: wheelset)\n");
+	}
+}
+
 static int response_run(struct cli_dyn *a)
 {
 	const char *cmd = "response";
@@ -379,26 +455,10 @@ static int response_run(struct cli_dyn *a)
 		goto done;
 	}
 	/* the vehicle, and how far its front wheelset is behind the head */
-	size_t g = 0;
-	double ahead = 0;
-	for (; g < t->ngroups; g++) {
-		const struct ts_vehicle *v = t->groups[g].v;
-		if (a->vehicle ? !strcmp(v->id, a->vehicle) : v->suspension.present)
-			break;
-		ahead += t->groups[g].count * v->length_m;
-	}
-	if (g == t->ngroups) {
-		if (a->vehicle) {
-			rc = cli_usage(cmd, "vehicle '%s' is not in train '%s'", a->vehicle, t->spec);
-			goto done;
-		}
-		ts_err_set(&e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block "
-					     "(body_mass, pitch_inertia, unsprung_mass, front, rear)",
-			   t->spec);
-		rc = cli_fail(&e);
+	const struct ts_vehicle *veh = NULL;
+	double ahead;
+	if ((rc = run_vehicle(a, t, &veh, &ahead, &e)))
 		goto done;
-	}
-	const struct ts_vehicle *veh = t->groups[g].v;
 	const struct ts_suspension *su = &veh->suspension;
 	if (!su->present) {
 		ts_err_set(&e, TS_ERR_INPUT, "%s: vehicle '%s' has no suspension block (body_mass, "
@@ -443,48 +503,7 @@ static int response_run(struct cli_dyn *a)
 		rc = cli_fail(&e);
 		goto done;
 	}
-	int nw = a->dof2 ? 2 : 1;
-	if (a->c.json) {
-		struct ts_json j;
-		ts_json_init(&j, &b);
-		ts_json_open(&j, NULL, '{');
-		ts_json_str(&j, "route", rt->name);
-		ts_json_str(&j, "train", t->spec);
-		ts_json_str(&j, "vehicle", veh->id);
-		ts_json_str(&j, "model", a->dof2 ? "2dof" : "1dof");
-		ts_json_num(&j, "front_wheelset_behind_head_m", behind);
-		describe_profile(NULL, &j, a, &pr);
-		for (int i = 0; i < nw; i++) {
-			char k[40];
-			snprintf(k, sizeof k, "q%d_static_kn", i + 1);
-			ts_json_num(&j, k, cr.q_static_N[i] / 1000);
-		}
-		ts_json_num(&j, "bin_m", a->bin);
-		json_loads(&j, "overall", &cr.all);
-		ts_json_open(&j, "stretches", '[');
-		for (size_t k = 0; k < cr.nbins; k++)
-			json_loads(&j, NULL, &cr.bins[k]);
-		ts_json_close(&j, ']');
-		ts_json_int(&j, "samples", cr.samples);
-		ts_json_int(&j, "integrator_steps", cr.steps);
-		ts_json_close(&j, '}');
-	} else {
-		ts_buf_printf(&b, "route          %s\n", rt->name);
-		ts_buf_printf(&b, "train          %s\n", t->spec);
-		ts_buf_printf(&b, "vehicle        %s, %s model, front wheelset %.2f m behind the "
-				  "head\n", veh->id, a->dof2 ? "2-DOF" : "1-DOF", behind);
-		describe_profile(&b, NULL, a, &pr);
-		ts_buf_printf(&b, "static loads   %.2f kN", cr.q_static_N[0] / 1000);
-		if (nw > 1)
-			ts_buf_printf(&b, " (1), %.2f kN (2)", cr.q_static_N[1] / 1000);
-		ts_buf_printf(&b, "\n\n%-17s%6s %6s %12s %8s %12s %8s %7s %7s %8s %s\n", "stretch km",
-			      "v min", "v max", "Q max kN ws", "at km", "Q min kN ws", "at km", "factor",
-			      "acc", "at km", "contact lost km");
-		for (size_t k = 0; k < cr.nbins; k++)
-			text_loads(&b, NULL, &cr.bins[k]);
-		text_loads(&b, "all", &cr.all);
-		ts_buf_printf(&b, "(speeds km/h, body acceleration m/s2 at its centre; ws: wheelset)\n");
-	}
+	run_report(&b, a, rt, t, veh, behind, &pr, &cr);
 	if (a->csv && cli_write(&trace, a->csv, &e)) {
 		rc = cli_fail(&e);
 		goto done;
