@@ -29,18 +29,17 @@
  * answer is checked against every constraint again: an algorithm that
  * dropped the constraints would be caught here.  A simulation that fails for
  * a reason other than the physics (the solver, memory) stops the search
- * with nlopt_force_stop and its message is kept. */
+ * (opt_cobyla.c) and its message is kept. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <nlopt.h>
-
 #include "internal.h"
+#include "opt_cobyla.h"
 #include "trainsim/opt.h"
 
-#define MAXC 4
+#define MAXC TS_COBYLA_MAXC
 #define V_REF_MPS 10.0
 
 const char *ts_bind_name(enum ts_bind b)
@@ -59,7 +58,6 @@ struct search {
 	int have;
 	double last_x, m[MAXC];
 	int evals;
-	nlopt_opt opt;
 	struct ts_err *e;
 	enum ts_status st;     /* a failure inside an evaluation */
 	/* the bracket the evaluations have shown: the largest feasible x and the
@@ -95,26 +93,20 @@ static int ensure(struct search *s, double x)
 	return 0;
 }
 
-static double objective(unsigned n, const double *x, double *grad, void *data)
+static int objective(const double *x, double *value, void *data)
 {
-	(void)n;
 	(void)data;
-	if (grad)
-		grad[0] = 1;
-	return x[0];
+	*value = x[0];
+	return 0;
 }
 
-static double constraint(unsigned n, const double *x, double *grad, void *data)
+static int constraint(const double *x, double *value, void *data)
 {
-	(void)n;
 	struct cons *c = data;
-	if (grad)
-		grad[0] = 0;
-	if (ensure(c->s, x[0])) {
-		nlopt_force_stop(c->s->opt);
-		return HUGE_VAL;
-	}
-	return c->s->m[c->k];
+	if (ensure(c->s, x[0]))
+		return -1;
+	*value = c->s->m[c->k];
+	return 0;
 }
 
 static int feasible(const double *m, int nm)
@@ -129,41 +121,29 @@ static int feasible(const double *m, int nm)
 static enum ts_status maximize(struct search *s, double lo, double hi, double x0,
 			       const struct ts_opt_opts *oo, double *xbest, struct ts_err *e)
 {
-	s->opt = nlopt_create(NLOPT_LN_COBYLA, 1);
-	if (!s->opt)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
 	struct cons c[MAXC];
-	nlopt_result rc = nlopt_set_lower_bounds1(s->opt, lo);
-	if (rc > 0)
-		rc = nlopt_set_upper_bounds1(s->opt, hi);
-	if (rc > 0)
-		rc = nlopt_set_max_objective(s->opt, objective, NULL);
-	for (int k = 0; rc > 0 && k < s->nm; k++) {
+	struct ts_cobyla p = {.n = 1, .lo = lo, .hi = hi, .maximize = 1, .objective = objective,
+			      .ncons = s->nm, .rules = TS_COBYLA_XTOL_REL | TS_COBYLA_XTOL_ABS,
+			      .xtol_rel = oo->xtol_rel, .xtol_abs = 1e-12,
+			      .max_evals = oo->max_evals, .initial_step = (hi - lo) / 4};
+	for (int k = 0; k < s->nm; k++) {
 		c[k].s = s;
 		c[k].k = k;
-		rc = nlopt_add_inequality_constraint(s->opt, constraint, &c[k], 0);
-	}
-	if (rc > 0)
-		rc = nlopt_set_xtol_rel(s->opt, oo->xtol_rel);
-	if (rc > 0)
-		rc = nlopt_set_xtol_abs1(s->opt, 1e-12);
-	if (rc > 0)
-		rc = nlopt_set_maxeval(s->opt, oo->max_evals);
-	if (rc > 0)
-		rc = nlopt_set_initial_step1(s->opt, (hi - lo) / 4);
-	if (rc < 0) {
-		nlopt_destroy(s->opt);
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the problem's setup (code %d)", (int)rc);
+		p.cons[k] = constraint;
+		p.cons_data[k] = &c[k];
 	}
 	double x = x0 < lo ? lo : x0 > hi ? hi : x0, f;
-	rc = nlopt_optimize(s->opt, &x, &f);
-	nlopt_destroy(s->opt);
-	s->opt = NULL;
-	if (rc == NLOPT_FORCED_STOP && s->st)
+	int rc;
+	enum ts_cobyla_end end = ts_cobyla_run(&p, &x, &f, &rc);
+	if (end == TS_COBYLA_NOMEM)
+		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
+	if (end == TS_COBYLA_SETUP)
+		return ts_err_set(e, TS_ERR_SOLVER,
+				  "NLopt: COBYLA rejected the problem's setup (code %d)", rc);
+	if (end == TS_COBYLA_STOPPED && s->st)
 		return s->st; /* the evaluation's own message is in @e */
-	if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED)
-		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed (code %d)", (int)rc);
+	if (end != TS_COBYLA_DONE)
+		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed (code %d)", rc);
 	/* Check the answer against every constraint.  Where the margins are
 	 * not monotone (a failure moving from one stop to another) COBYLA may end
 	 * outside, or short of the boundary: then the bracket its evaluations
@@ -174,7 +154,7 @@ static enum ts_status maximize(struct search *s, double lo, double hi, double x0
 		if (!(s->feas >= lo) || !(s->infeas <= hi))
 			return ts_err_set(e, TS_ERR_SOLVER,
 					  "NLopt: COBYLA ended on an infeasible point (code %d) and no "
-					  "feasible point is known", (int)rc);
+					  "feasible point is known", rc);
 		double a = s->feas, b = s->infeas;
 		for (int i = 0; i < 200 && b - a > oo->xtol_rel * (fabs(a) + 1e-9); i++) {
 			double mid = (a + b) / 2;
@@ -191,7 +171,7 @@ static enum ts_status maximize(struct search *s, double lo, double hi, double x0
 		return s->st;
 	if (!feasible(s->m, s->nm))
 		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA ended on an infeasible point (code %d)", (int)rc);
+				  "NLopt: COBYLA ended on an infeasible point (code %d)", rc);
 	*xbest = x;
 	return TS_OK;
 }
@@ -344,7 +324,7 @@ static enum ts_status steady_answer(const struct ts_train *base, const struct ts
 			   .radius_m = radius_m, .start = oo->start,
 			   .accel_mps2 = load_start_accel(oo, NULL, base, w)};
 	int nm = oo->start ? 2 : 1;
-	struct search s = {&q, eval_load_steady, nm, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_load_steady, nm, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 	double m0[MAXC];
 	enum ts_status st = eval_load_steady(&q, 0, m0, e);
 	if (st)
@@ -429,7 +409,7 @@ static enum ts_status grade_search(struct steady *q,
 				   const struct ts_opt_opts *oo, double *g, int *evals, int *bound,
 				   struct ts_err *e)
 {
-	struct search s = {q, eval, 1, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {q, eval, 1, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 	double m;
 	*bound = 0;
 	eval(q, -GRADE_MAX_PERMILLE, &m, e);
@@ -723,7 +703,7 @@ enum ts_status ts_opt_maxload_route(struct ts_stock *stock, const char *locos, c
 	q.k_min = so->min_speed_mps > 0 ? q.ncons++ : -1;
 	q.k_time = max_time_s > 0 ? q.ncons++ : -1;
 	q.k_start = q.ncons++;
-	struct search s = {&q, eval_load_route, q.ncons, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_load_route, q.ncons, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 
 	double m[MAXC];
 	double hi = 0, x = 0;
@@ -875,7 +855,7 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 		q.route.ncurves = 1;
 		q.route.curves = q.curve;
 	}
-	struct search s = {&q, eval_bank, 1, 0, 0, {0}, 0, NULL, e, TS_OK, -INFINITY, INFINITY};
+	struct search s = {&q, eval_bank, 1, 0, 0, {0}, 0, e, TS_OK, -INFINITY, INFINITY};
 
 	/* bounds: what the train holds at the minimum speed (feasible for any
 	 * length) up to that plus the kinetic energy spent over the bank */
@@ -922,317 +902,6 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 done:
 	ts_sim_result_release(&q.res);
 	return st;
-}
-
-/* ---- energy-efficient driving of a section ---- */
-
-struct eco {
-	struct ts_sim *sim;
-	size_t i;
-	double scheduled_s, e_min_J;
-	double v_lo, v_hi, s0, s1;
-	int evals;
-	struct ts_err *e;
-	enum ts_status st;
-	nlopt_opt opt;
-	/* the last evaluation */
-	int have;
-	double p[2], T, E;
-	int ok;
-	char why[sizeof ((struct ts_err *)0)->msg]; /* why the last failed run failed */
-};
-
-static enum ts_status drive_once(struct eco *q, const struct ts_drive *d, double *T, double *E,
-				 int *ok)
-{
-	struct ts_section_result r;
-	struct ts_err sub;
-	ts_err_init(&sub);
-	q->evals++;
-	enum ts_status st = ts_sim_run_section(q->sim, q->i, d, &r, &sub);
-	*ok = st == TS_OK;
-	*T = r.running_time_s;
-	*E = r.energy_input_J;
-	if (st)
-		snprintf(q->why, sizeof q->why, "%s", sub.msg);
-	if (st && st != TS_ERR_PHYSICS)
-		return ts_err_set(q->e, st, "%s", sub.msg);
-	return TS_OK;
-}
-
-/* Level-track coasting distance from v down to u: int_u^v m_eff w dw / W(w). */
-static double coast_distance(const struct ts_train *t, double g, double v, double u)
-{
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-	struct ts_davis d = ts_phys_train_davis(t, g);
-	double sum = 0;
-	for (int k = 0; k < 8; k++) {
-		double a = u + (v - u) * k / 8, h = (v - u) / 8;
-		for (int j = 0; j < 3; j++) {
-			double w = a + h / 2 * (1 + gx[j]);
-			double W = ts_phys_davis_N(&d, w);
-			sum += gw[j] * h / 2 * t->eff_mass_kg * w / (W > 1 ? W : 1);
-		}
-	}
-	return sum;
-}
-
-static void drive_from(const struct eco *q, const double *p, struct ts_drive *d)
-{
-	*d = (struct ts_drive)TS_DRIVE_INIT;
-	d->cruise_mps = q->v_lo + p[0] * (q->v_hi - q->v_lo);
-	d->coast_from_m = q->s0 + p[1] * (q->s1 - q->s0);
-}
-
-static int eco_eval(struct eco *q, const double *p)
-{
-	if (q->have && p[0] == q->p[0] && p[1] == q->p[1])
-		return 0;
-	struct ts_drive d;
-	drive_from(q, p, &d);
-	enum ts_status st = drive_once(q, &d, &q->T, &q->E, &q->ok);
-	if (st) {
-		q->st = st;
-		q->have = 0;
-		return -1;
-	}
-	q->have = 1;
-	q->p[0] = p[0];
-	q->p[1] = p[1];
-	return 0;
-}
-
-static double eco_objective(unsigned n, const double *p, double *grad, void *data)
-{
-	(void)n;
-	(void)grad;
-	struct eco *q = data;
-	if (eco_eval(q, p)) {
-		nlopt_force_stop(q->opt);
-		return HUGE_VAL;
-	}
-	return q->ok ? q->E / q->e_min_J : 1;
-}
-
-#define ECO_MARGIN_S 0.01
-
-static double eco_constraint(unsigned n, const double *p, double *grad, void *data)
-{
-	(void)n;
-	(void)grad;
-	struct eco *q = data;
-	if (eco_eval(q, p)) {
-		nlopt_force_stop(q->opt);
-		return HUGE_VAL;
-	}
-	/* a hundredth of a second inside the schedule: COBYLA ends on the
-	 * constraint's boundary, a few milliseconds either side of it */
-	return q->ok ? (q->T - (q->scheduled_s - ECO_MARGIN_S)) / q->scheduled_s : 1;
-}
-
-/* The two heuristics: one parameter x, bisected for the smallest x whose
- * drive keeps the schedule. */
-struct heuristic {
-	struct eco *q;
-	const struct ts_train *train;
-	double decel_mps2;
-};
-
-static void linear_drive(const struct heuristic *h, double k, struct ts_drive *d)
-{
-	(void)h;
-	*d = (struct ts_drive)TS_DRIVE_INIT;
-	d->ceiling_scale = k;
-}
-
-static void mareco_drive(const struct heuristic *h, double vc, struct ts_drive *d)
-{
-	*d = (struct ts_drive)TS_DRIVE_INIT;
-	d->cruise_mps = vc;
-	/* 9.81 m/s2: the heuristic's own estimate of where to coast, on level track */
-	double dist = coast_distance(h->train, 9.81, vc, vc / 2) + vc * vc / 8 / h->decel_mps2;
-	d->coast_from_m = h->q->s1 - dist > h->q->s0 ? h->q->s1 - dist : h->q->s0;
-}
-
-static enum ts_status bisect_on_time(const struct heuristic *h,
-				     void (*make)(const struct heuristic *, double, struct ts_drive *),
-				     double lo, double hi, double tol, struct ts_drive *best,
-				     double *best_s, double *best_J)
-{
-	struct eco *q = h->q;
-	for (int it = 0; it < 40 && hi - lo > tol; it++) {
-		struct ts_drive d;
-		double x = (lo + hi) / 2, T, E;
-		int ok;
-		make(h, x, &d);
-		enum ts_status st = drive_once(q, &d, &T, &E, &ok);
-		if (st)
-			return st;
-		if (ok && T <= q->scheduled_s) {
-			hi = x;
-			*best = d;
-			*best_s = T;
-			*best_J = E;
-			if (q->scheduled_s - T < 0.05)
-				break;
-		} else {
-			lo = x;
-		}
-	}
-	return TS_OK;
-}
-
-enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *route,
-				  const struct ts_train *train, size_t i, double scheduled_s,
-				  const struct ts_opt_opts *oo, struct ts_eco_section *out,
-				  struct ts_err *e)
-{
-	memset(out, 0, sizeof *out);
-	struct eco q;
-	memset(&q, 0, sizeof q);
-	q.sim = sim;
-	q.i = i;
-	q.scheduled_s = scheduled_s;
-	q.e = e;
-	q.s0 = route->stops[i].at_m;
-	q.s1 = route->stops[i + 1].at_m;
-	out->scheduled_s = scheduled_s;
-	int ok;
-	enum ts_status st = drive_once(&q, NULL, &out->minimum_s, &out->energy_minimum_J, &ok);
-	if (st)
-		return st;
-	if (!ok)
-		return ts_err_set(e, TS_ERR_PHYSICS, "%s", q.why);
-	q.e_min_J = out->energy_minimum_J;
-	struct ts_drive fastest = TS_DRIVE_INIT;
-	out->eco = out->linear = out->mareco = fastest;
-	out->eco_s = out->linear_s = out->mareco_s = out->nlopt_s = out->minimum_s;
-	out->energy_eco_J = out->energy_linear_J = out->energy_mareco_J = out->energy_nlopt_J =
-		out->energy_minimum_J;
-	out->eco_method = "minimum";
-	if (!(scheduled_s > out->minimum_s + 0.5)) {
-		out->evaluations = q.evals;
-		return TS_OK;
-	}
-	/* the section's highest speed */
-	q.v_hi = train->max_speed_mps;
-	double vtop = 0;
-	for (size_t k = 0; k < route->nlimits; k++) {
-		double a = route->limits[k].from_m;
-		double b = k + 1 < route->nlimits ? route->limits[k + 1].from_m : INFINITY;
-		if (b > q.s0 && a < q.s1 && route->limits[k].value > vtop)
-			vtop = route->limits[k].value;
-	}
-	if (vtop < q.v_hi)
-		q.v_hi = vtop;
-	q.v_lo = 0.2 * q.v_hi;
-
-	/* (1) linear margin: speeds scaled by k, the smallest k on time */
-	struct heuristic h = {&q, train, 0};
-	if ((st = bisect_on_time(&h, linear_drive, 0.05, 1, 1e-6, &out->linear, &out->linear_s,
-				 &out->energy_linear_J)))
-		return st;
-	/* (2) cruise, then coast to half the cruise speed before the final
-	 * braking (distance from the level-track coasting curve); the lowest
-	 * cruise speed on time */
-	h.decel_mps2 = train->brake_decel_mps2 > 0 ? train->brake_decel_mps2
-						   : train->brake_force_N / train->eff_mass_kg;
-	if ((st = bisect_on_time(&h, mareco_drive, q.v_lo, q.v_hi, 1e-4, &out->mareco,
-				 &out->mareco_s, &out->energy_mareco_J)))
-		return st;
-	/* (3) COBYLA over (cruise speed, coasting point), from the better heuristic */
-	const struct ts_drive *start = out->energy_mareco_J <= out->energy_linear_J &&
-						       out->mareco.cruise_mps > 0
-					       ? &out->mareco
-					       : NULL;
-	double p[2] = {1, 1};
-	if (start) {
-		p[0] = (start->cruise_mps - q.v_lo) / (q.v_hi - q.v_lo);
-		p[1] = (start->coast_from_m - q.s0) / (q.s1 - q.s0);
-	} else if (out->linear.ceiling_scale < 1) {
-		/* no coasting, cruise at the scaled top speed */
-		p[0] = (out->linear.ceiling_scale * q.v_hi - q.v_lo) / (q.v_hi - q.v_lo);
-		p[1] = 1;
-	}
-	for (int k = 0; k < 2; k++)
-		p[k] = p[k] < 0 ? 0 : p[k] > 1 ? 1 : p[k];
-	q.opt = nlopt_create(NLOPT_LN_COBYLA, 2);
-	if (!q.opt)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
-	nlopt_result rc = nlopt_set_lower_bounds1(q.opt, 0);
-	if (rc > 0)
-		rc = nlopt_set_upper_bounds1(q.opt, 1);
-	if (rc > 0)
-		rc = nlopt_set_min_objective(q.opt, eco_objective, &q);
-	if (rc > 0)
-		rc = nlopt_add_inequality_constraint(q.opt, eco_constraint, &q, 0);
-	if (rc > 0)
-		rc = nlopt_set_xtol_abs1(q.opt, 1e-5);
-	if (rc > 0)
-		rc = nlopt_set_ftol_rel(q.opt, 1e-6);
-	if (rc > 0)
-		rc = nlopt_set_maxeval(q.opt, oo->max_evals < 200 ? oo->max_evals : 200);
-	if (rc > 0)
-		rc = nlopt_set_initial_step1(q.opt, 0.05);
-	if (rc < 0) {
-		nlopt_destroy(q.opt);
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", (int)rc);
-	}
-	double f;
-	rc = nlopt_optimize(q.opt, p, &f);
-	nlopt_destroy(q.opt);
-	if (rc == NLOPT_FORCED_STOP && q.st)
-		return q.st;
-	if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED)
-		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed on eco driving (code %d)",
-				  (int)rc);
-	/* the answer, simulated again and checked: on time, and better */
-	q.have = 0;
-	if (eco_eval(&q, p))
-		return q.st;
-	if (q.ok && q.T > scheduled_s && p[0] < 1) {
-		/* still late by a hair: the lowest faster cruise on time (bisection) */
-		double lo = p[0], hi = 1, pk[2] = {1, p[1]};
-		for (int it = 0; it < 40 && hi - lo > 1e-7; it++) {
-			pk[0] = (lo + hi) / 2;
-			if (eco_eval(&q, pk))
-				return q.st;
-			if (q.ok && q.T <= scheduled_s)
-				hi = pk[0];
-			else
-				lo = pk[0];
-		}
-		p[0] = hi;
-		q.have = 0;
-		if (eco_eval(&q, p))
-			return q.st;
-	}
-	struct ts_drive nd;
-	drive_from(&q, p, &nd);
-	out->eco_method = "minimum";
-	out->energy_eco_J = out->energy_minimum_J;
-	if (q.ok && q.T <= scheduled_s) {
-		out->nlopt_s = q.T;
-		out->energy_nlopt_J = q.E;
-	}
-	struct {
-		const char *name;
-		double T, E;
-		struct ts_drive d;
-	} cand[3] = {{"nlopt", out->nlopt_s, out->energy_nlopt_J, nd},
-		     {"linear", out->linear_s, out->energy_linear_J, out->linear},
-		     {"mareco", out->mareco_s, out->energy_mareco_J, out->mareco}};
-	for (int k = 0; k < 3; k++)
-		if (cand[k].T <= scheduled_s && cand[k].E < out->energy_eco_J) {
-			out->eco_method = cand[k].name;
-			out->energy_eco_J = cand[k].E;
-			out->eco_s = cand[k].T;
-			out->eco = cand[k].d;
-		}
-	out->evaluations = q.evals;
-	return TS_OK;
 }
 
 /* ---- load tables ---- */
