@@ -4,6 +4,7 @@ time, in a scratch copy of the tree; build; run every unit test (and the
 golden cases the mutant names); print which tests catch it.
 
     tools/mutants.py [--only NAME]... [--markdown] [--keep]
+    tools/mutants.py --check     every mutant's text found exactly once
 
 A mutant is killed when at least one test fails (a failed check, a FAIL
 line, a missing RESULT line, a crash, a non-zero status, a timeout).  One
@@ -97,8 +98,21 @@ def main():
     ap.add_argument("--only", action="append", default=[], help="this mutant only (may repeat)")
     ap.add_argument("--markdown", action="store_true", help="also print the table as Markdown")
     ap.add_argument("--keep", action="store_true", help="keep the scratch tree")
+    ap.add_argument("--check", action="store_true",
+                    help="only check that every mutant's text is found exactly once (no build)")
     a = ap.parse_args()
     muts = parse(LIST)
+    if a.check:
+        stale = 0
+        for m in muts:
+            with open(os.path.join(TOP, m["file"]), encoding="utf-8") as f:
+                n = f.read().count(m["from"])
+            if n != 1:
+                stale += 1
+                print(f"{LIST}:{m['line']}: mutant {m['name']}: its `from` text is found {n} times "
+                      f"in {m['file']} (expected once: update the list when the code moves)")
+        print(f"mutants list: {len(muts) - stale} of {len(muts)} found once")
+        return 1 if stale else 0
     if a.only:
         unknown = set(a.only) - {m["name"] for m in muts}
         if unknown:
