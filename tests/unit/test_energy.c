@@ -105,25 +105,51 @@ static void near(double got, double want, const char *what, const char *train)
 	CHECK_NEAR(got, want, 1e-6, RTOL, msg);
 }
 
-static void energy_case(const char *train, struct want w, int diesel_fuel)
+/* One run at rtol 1e-12, recorded, from @entry_mps at the first stop; 0 when
+ * it ran (release with run_done), else a failed check. */
+struct energy_run {
+	struct ts_stock *stock;
+	struct ts_route *route;
+	struct ts_train *tr;
+	struct ts_sim *sim;
+	struct ts_sim_result r;
+};
+
+static int run_case(struct energy_run *u, const char *route, const char *train, double entry_mps)
 {
 	struct ts_err e;
 	ts_err_init(&e);
-	struct ts_stock *stock = ts_stock_open("tests/data/stock");
-	struct ts_route *route = NULL;
-	struct ts_train *tr = NULL;
-	struct ts_sim *sim = NULL;
-	struct ts_sim_result r;
-	memset(&r, 0, sizeof r);
+	memset(u, 0, sizeof *u);
+	u->stock = ts_stock_open("tests/data/stock");
 	struct ts_sim_opts o = TS_SIM_OPTS_INIT;
 	o.rtol = 1e-12;
 	o.record = 1;
-	enum ts_status st;
-	if ((st = ts_route_load(ROUTE, &route, &e)) || (st = ts_train_build(stock, train, &tr, &e)) ||
-	    (st = ts_sim_new(route, tr, &o, &sim, &e)) || (st = ts_sim_run(sim, &r, &e))) {
+	o.entry_speed_mps = entry_mps;
+	if (ts_route_load(route, &u->route, &e) || ts_train_build(u->stock, train, &u->tr, &e) ||
+	    ts_sim_new(u->route, u->tr, &o, &u->sim, &e) || ts_sim_run(u->sim, &u->r, &e)) {
 		CHECK(0, "%s: the run failed: %s", train, e.msg);
-		goto out;
+		return 1;
 	}
+	return 0;
+}
+
+static void run_done(struct energy_run *u)
+{
+	ts_sim_result_release(&u->r);
+	ts_sim_free(u->sim);
+	ts_train_free(u->tr);
+	ts_route_free(u->route);
+	ts_stock_free(u->stock);
+}
+
+static void energy_case(const char *train, struct want w, int diesel_fuel)
+{
+	struct energy_run u;
+	if (run_case(&u, ROUTE, train, 0)) {
+		run_done(&u);
+		return;
+	}
+	const struct ts_sim_result r = u.r;
 	double T = 2 * w.section_s + DWELL_S;
 	double wheel = 2 * w.wheel_J, elec = 2 * w.elec_J, regen = w.regen_eta * elec;
 	double aux = w.aux_W * T; /* the dwell at B included */
@@ -165,12 +191,7 @@ static void energy_case(const char *train, struct want w, int diesel_fuel)
 		snprintf(what, sizeof what, "section %zu input", i + 1);
 		near(sec->energy_input_J, w.wheel_J / w.eta + saux - sregen, what, train);
 	}
-out:
-	ts_sim_result_release(&r);
-	ts_sim_free(sim);
-	ts_train_free(tr);
-	ts_route_free(route);
-	ts_stock_free(stock);
+	run_done(&u);
 }
 
 /* One braking curve through all three branches of the electric share
@@ -211,23 +232,9 @@ static void braking_branches(void)
 	double Er = Ew + (A * V * V / 2 + C * V * V * V * V / 4) / b;
 	double T = 400 / V + V / b;
 
-	struct ts_err e;
-	ts_err_init(&e);
-	struct ts_stock *stock = ts_stock_open("tests/data/stock");
-	struct ts_route *route = NULL;
-	struct ts_train *tr = NULL;
-	struct ts_sim *sim = NULL;
-	struct ts_sim_result r;
-	memset(&r, 0, sizeof r);
-	struct ts_sim_opts o = TS_SIM_OPTS_INIT;
-	o.rtol = 1e-12;
-	o.entry_speed_mps = V;
-	enum ts_status st;
-	if ((st = ts_route_load("tests/data/routes/energy_brake.yaml", &route, &e)) ||
-	    (st = ts_train_build(stock, "energy_regen", &tr, &e)) ||
-	    (st = ts_sim_new(route, tr, &o, &sim, &e)) || (st = ts_sim_run(sim, &r, &e))) {
-		CHECK(0, "energy_regen: the run failed: %s", e.msg);
-	} else {
+	struct energy_run u;
+	if (!run_case(&u, "tests/data/routes/energy_brake.yaml", "energy_regen", V)) {
+		const struct ts_sim_result r = u.r;
 		const char *n = "energy_regen";
 		near(r.running_time_s, T, "hold 10 s, brake 80 s", n);
 		near(r.energy_wheel_J, Ew, "wheel: 34 kN over 400 m", n);
@@ -239,11 +246,7 @@ static void braking_branches(void)
 		near(r.energy_input_J, Ew / 0.85 + 100e3 * T - 0.8 * Ee, "input", n);
 		near(r.energy_resistance_J, Er, "work against resistance", n);
 	}
-	ts_sim_result_release(&r);
-	ts_sim_free(sim);
-	ts_train_free(tr);
-	ts_route_free(route);
-	ts_stock_free(stock);
+	run_done(&u);
 }
 
 /* The closed forms' own figures, against the arithmetic by hand. */
