@@ -110,9 +110,6 @@ int cli_stdout(const struct ts_buf *b);
  * then CLI_SHIPPED_STOCK.  NULL with @e set when a --stock DIR is not a
  * directory, or out of memory.  Free with ts_stock_free. */
 struct ts_stock *cli_stock_open(const struct cli_common *c, struct ts_err *e);
-/** "vehicle_files": {"ID": "FILE", ...}: the file each vehicle of @t was
- * read from, in train order, each id once. */
-void cli_json_vehicle_files(struct ts_json *j, const struct ts_train *t);
 
 /** --mass-model strip|point and --rtol R into @so; a usage error printed, -1. */
 int cli_mass_model(const char *cmd, const char *arg, struct ts_sim_opts *so);
@@ -143,12 +140,6 @@ enum ts_status cli_write(const struct ts_buf *b, const char *path, struct ts_err
  * --out): a relative name goes into DIR, beside summary.json; an absolute
  * one is written alone. */
 int cli_in_set(const char *outdir, const char *name);
-/** "warnings": [...] (a JSON list, empty when @n is 0). */
-void cli_json_warnings(struct ts_json *j, int n, const char (*w)[TS_SIM_WARNING_LEN]);
-/** One "warning  ..." line per warning, the label padded to @width. */
-void cli_text_warnings(struct ts_buf *b, int width, int n, const char (*w)[TS_SIM_WARNING_LEN]);
-/** The driving course as CSV, the columns of `trainsim run --csv`. */
-void cli_course_csv(struct ts_buf *b, const struct ts_sim_result *r);
 
 int cmd_forces(int argc, char **argv);
 int cmd_run(int argc, char **argv);

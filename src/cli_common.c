@@ -274,20 +274,6 @@ struct ts_stock *cli_stock_open(const struct cli_common *c, struct ts_err *e)
 	return s;
 }
 
-void cli_json_vehicle_files(struct ts_json *j, const struct ts_train *t)
-{
-	ts_json_open(j, "vehicle_files", '{');
-	for (size_t i = 0; i < t->ngroups; i++) {
-		const struct ts_vehicle *v = t->groups[i].v;
-		int seen = 0;
-		for (size_t k = 0; k < i && !seen; k++)
-			seen = t->groups[k].v == v;
-		if (!seen)
-			ts_json_str(j, v->id, v->file);
-	}
-	ts_json_close(j, '}');
-}
-
 int cli_add_plot(const char *cmd, const char **plots, int *n, const char *arg)
 {
 	if (ts_plot_format_of(arg) == TS_PLOT_UNKNOWN)
@@ -297,20 +283,6 @@ int cli_add_plot(const char *cmd, const char **plots, int *n, const char *arg)
 		return cli_usage(cmd, "--plot may be given at most %d times", CLI_MAX_PLOTS);
 	plots[(*n)++] = arg;
 	return 0;
-}
-
-void cli_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
-{
-	ts_buf_printf(b, "t_s,s_m,v_kmh,a_mps2,regime,effort_kn,brake_kn,w_train_permille,"
-			 "w_gradient_permille,w_curve_permille,power_kw,energy_kwh\n");
-	for (size_t i = 0; i < r->ntrace; i++) {
-		const struct ts_trace_row *w = &r->trace[i];
-		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.6f,%s,%.4f,%.4f,%.5f,%.5f,%.5f,%.3f,%.6f\n",
-			      w->t_s, w->s_m, w->v_mps * 3.6, w->a_mps2, ts_regime_name(w->regime),
-			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
-			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
-			      w->energy_J / 3.6e6);
-	}
 }
 
 int cli_mass_model(const char *cmd, const char *arg, struct ts_sim_opts *so)
@@ -336,20 +308,6 @@ int cli_rtol(const char *cmd, const char *arg, struct ts_sim_opts *so)
 	}
 	so->rtol = r;
 	return 0;
-}
-
-void cli_json_warnings(struct ts_json *j, int n, const char (*w)[TS_SIM_WARNING_LEN])
-{
-	ts_json_open(j, "warnings", '[');
-	for (int i = 0; i < n; i++)
-		ts_json_str(j, NULL, w[i]);
-	ts_json_close(j, ']');
-}
-
-void cli_text_warnings(struct ts_buf *b, int width, int n, const char (*w)[TS_SIM_WARNING_LEN])
-{
-	for (int i = 0; i < n; i++)
-		ts_buf_printf(b, "%-*s%s\n", width, "warning", w[i]);
 }
 
 int cli_min_start_accel(const char *cmd, const char *arg, double *out)

@@ -96,7 +96,7 @@ static void json_forces(struct ts_buf *b, const struct ts_train *t, const struct
 	ts_json_init(&j, b);
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "train", t->spec);
-	cli_json_vehicle_files(&j, t);
+	ts_report_vehicle_files(&j, t);
 	ts_json_num(&j, "speed_kmh", f->speed_mps * 3.6);
 	ts_json_num(&j, "mass_t", f->mass_kg / 1000);
 	ts_json_num(&j, "adhesive_mass_t", t->adhesive_mass_kg / 1000);

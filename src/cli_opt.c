@@ -394,10 +394,10 @@ int cmd_maxload(int argc, char **argv)
 				ts_json_num(&j, "min_speed_kmh", a.min_speed * 3.6);
 				ts_json_num(&j, "min_speed_in_force_km", r.min_speed_in_force_m / 1000);
 			}
-			cli_json_warnings(&j, r.nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r.warnings);
+			ts_report_warnings(&j, r.nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r.warnings);
 		}
 		ts_json_str(&j, "train", check);
-		cli_json_vehicle_files(&j, checked);
+		ts_report_vehicle_files(&j, checked);
 		ts_json_close(&j, '}');
 	} else {
 		ts_buf_printf(&b, "max trailing mass  %.1f t of %s behind %s\n", r.mass_kg / 1000,
@@ -422,7 +422,8 @@ int cmd_maxload(int argc, char **argv)
 				      r.start_accel_N / 1000);
 		ts_buf_printf(&b, "evaluations        %d\n", r.evaluations);
 		ts_buf_printf(&b, "check with         --train '%s'\n", check);
-		cli_text_warnings(&b, 19, r.nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r.warnings);
+		ts_report_text_warnings(&b, 19, r.nwarnings,
+					(const char(*)[TS_SIM_WARNING_LEN])r.warnings);
 	}
 	rc = cli_stdout(&b);
 	ts_buf_release(&b);
@@ -505,7 +506,7 @@ int cmd_maxgrade(int argc, char **argv)
 		ts_json_init(&j, &b);
 		ts_json_open(&j, NULL, '{');
 		ts_json_str(&j, "train", a.c.train_spec);
-		cli_json_vehicle_files(&j, t);
+		ts_report_vehicle_files(&j, t);
 		ts_json_num(&j, "max_gradient_permille", r.gradient_permille);
 		ts_json_str(&j, "limited_by", ts_bind_name(r.limited_by));
 		ts_json_str(&j, "where", r.where);
@@ -694,7 +695,7 @@ static void maxload_table_json(struct ts_buf *b, const struct ts_maxload_table *
 	}
 	ts_json_close(&j, ']');
 	if (files)
-		cli_json_vehicle_files(&j, files);
+		ts_report_vehicle_files(&j, files);
 	ts_json_close(&j, '}');
 }
 
@@ -829,7 +830,7 @@ static void maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_table
 	}
 	ts_json_close(&j, ']');
 	if (files)
-		cli_json_vehicle_files(&j, files);
+		ts_report_vehicle_files(&j, files);
 	ts_json_close(&j, '}');
 }
 

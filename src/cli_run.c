@@ -257,7 +257,7 @@ static void json_summary(struct ts_buf *b, const struct ts_route *rt, const stru
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "route", rt->name);
 	ts_json_str(&j, "train", t->spec);
-	cli_json_vehicle_files(&j, t);
+	ts_report_vehicle_files(&j, t);
 	ts_json_num(&j, "mass_t", t->mass_kg / 1000);
 	ts_json_num(&j, "length_m", t->length_m);
 	ts_json_num(&j, "run_time_s", r->run_time_s);
@@ -284,7 +284,7 @@ static void json_summary(struct ts_buf *b, const struct ts_route *rt, const stru
 		ts_json_num(&j, "min_speed_kmh", so_min_speed_mps * 3.6);
 		ts_json_num(&j, "min_speed_in_force_km", r->min_speed_in_force_m / 1000);
 	}
-	cli_json_warnings(&j, r->nwarnings, r->warnings);
+	ts_report_warnings(&j, r->nwarnings, r->warnings);
 	ts_json_int(&j, "integrator_steps", r->steps);
 	ts_json_int(&j, "rhs_evaluations", r->rhs_evals);
 	ts_json_open(&j, "stops", '[');
@@ -347,7 +347,7 @@ static void text_summary(struct ts_buf *b, const struct ts_route *rt, const stru
 		      r->diesel ? "fuel" : "at the pantograph", kwh(r->energy_input_J),
 		      r->distance_m >= TS_RES_LENGTH_M ? kwh(r->energy_input_J) / (r->distance_m / 1000)
 							 : 0);
-	cli_text_warnings(b, 15, r->nwarnings, r->warnings);
+	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
 	ts_buf_printf(b, "\n%-20s %10s %10s %10s %12s %12s\n", "stop", "km", "arrival",
 		      "departure", "section s", "section kWh");
 	for (size_t i = 0; i < r->nstops; i++) {
@@ -563,7 +563,7 @@ int cmd_run(int argc, char **argv)
 	}
 	json_summary(&sum, rt, t, &res, &dyn, &so.phys, so.min_speed_mps);
 	if (so.record)
-		cli_course_csv(&course, &res);
+		ts_report_course_csv(&course, &res);
 	struct ts_plot_band bands[MAX_STRETCHES];
 	size_t nbands = 0;
 	for (size_t k = 0; k < dyn.nstretch; k++) {

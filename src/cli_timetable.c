@@ -242,7 +242,7 @@ int cmd_timetable(int argc, char **argv)
 			goto done;
 		}
 		ts_sim_free(rec);
-		cli_course_csv(&course, &res);
+		ts_report_course_csv(&course, &res);
 	}
 
 	/* totals */
@@ -266,7 +266,7 @@ int cmd_timetable(int argc, char **argv)
 		ts_json_str(&j, "timetable", tt->name);
 		ts_json_str(&j, "route", rt->name);
 		ts_json_str(&j, "train", t->spec);
-		cli_json_vehicle_files(&j, t);
+		ts_report_vehicle_files(&j, t);
 		ts_json_open(&j, "sections", '[');
 		for (size_t i = 0; i < ns; i++) {
 			const struct section *s = &sec[i];

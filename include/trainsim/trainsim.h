@@ -22,5 +22,6 @@
 #include "trainsim/ztrack.h"
 #include "trainsim/dynamics.h"
 #include "trainsim/pitch.h"
+#include "trainsim/report.h"
 
 #endif
