@@ -178,4 +178,14 @@ static inline int ts_kn_digits(double a_N, double b_N)
 	return k;
 }
 
+/* --- the reports (report_*.c) --- */
+
+/** Load transfer at the start (`--load-transfer`): for vehicle @v under
+ * @o, the adhesion coefficient *@mu at rest and the factor *@factor that
+ * its most unloaded wheelset puts on mu Q (ts_pitch_adhesion_factor).
+ * Returns 0, setting nothing, for a vehicle load transfer leaves alone (no
+ * traction or no suspension block); report_json.c. */
+int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
+			     double *factor);
+
 #endif

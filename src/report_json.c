@@ -1,7 +1,16 @@
 /* report_json.c - the JSON objects trainsim prints and writes (--json,
  * summary.json of an --out set): one writer per command's result, built
  * on the JSON writer of output.c, so the number format is defined once. */
+#include <math.h>
+#include <stdio.h>
+
 #include "trainsim/report.h"
+#include "internal.h"
+
+static double kwh(double j)
+{
+	return j / 3.6e6;
+}
 
 void ts_report_vehicle_files(struct ts_json *j, const struct ts_train *t)
 {
@@ -23,4 +32,195 @@ void ts_report_warnings(struct ts_json *j, int n, const char (*w)[TS_SIM_WARNING
 	for (int i = 0; i < n; i++)
 		ts_json_str(j, NULL, w[i]);
 	ts_json_close(j, ']');
+}
+
+/* ---- a run ---- */
+
+static const char *wheelset_name(int w)
+{
+	return w == 1 ? "front" : w == 2 ? "rear" : "";
+}
+
+/* one phase of the pitch response as flat keys PREFIX_... */
+static void json_phase(struct ts_json *j, const char *pre, const struct ts_pitch_phase *p)
+{
+	char k[96];
+#define KEY(name) (snprintf(k, sizeof k, "%s_%s", pre, name), k)
+	ts_json_num(j, KEY("max_force_kn"), p->max_force_N / 1000);
+	ts_json_num(j, KEY("quasi_static_transfer_kn"), p->quasi_static_transfer_N / 1000);
+	ts_json_num(j, KEY("max_pitch_mrad"), p->pitch.found ? p->pitch.value * 1000 : NAN);
+	ts_json_num(j, KEY("max_pitch_at_m"), p->pitch.found ? p->pitch.s_m : NAN);
+	ts_json_num(j, KEY("max_pitch_at_s"), p->pitch.found ? p->pitch.t_s : NAN);
+	ts_json_num(j, KEY("max_transfer_kn"), p->transfer.found ? p->transfer.value / 1000 : NAN);
+	ts_json_num(j, KEY("max_transfer_at_m"), p->transfer.found ? p->transfer.s_m : NAN);
+	ts_json_num(j, KEY("max_transfer_at_s"), p->transfer.found ? p->transfer.t_s : NAN);
+	ts_json_num(j, KEY("min_wheel_load_kn"), p->min_load.found ? p->min_load.value / 1000 : NAN);
+	ts_json_str(j, KEY("min_wheel_load_wheelset"), wheelset_name(p->min_load.wheelset));
+	ts_json_num(j, KEY("min_wheel_load_at_m"), p->min_load.found ? p->min_load.s_m : NAN);
+	ts_json_num(j, KEY("min_wheel_load_at_s"), p->min_load.found ? p->min_load.t_s : NAN);
+#undef KEY
+}
+
+static void json_pitch(struct ts_json *j, const struct ts_run_dynamics *d)
+{
+	const struct ts_pitch_result *p = d->pitch;
+	const struct ts_suspension *s = d->susp;
+	ts_json_open(j, "pitch", '{');
+	ts_json_str(j, "pitch_vehicle", d->vehicle);
+	ts_json_str(j, "pitch_model", p->rigid_rods ? "2-DOF z, chi (rigid traction rods)"
+						    : "3-DOF x, z, chi");
+	ts_json_num(j, "drawbar_height_m", s->drawbar_height_m);
+	ts_json_num(j, "wheelbase_m", s->L1_m + s->L2_m);
+	ts_json_num(j, "static_load_front_kn", p->q_static_N[0] / 1000);
+	ts_json_num(j, "static_load_rear_kn", p->q_static_N[1] / 1000);
+	json_phase(j, "traction", &p->phase[TS_PITCH_TRACTION]);
+	json_phase(j, "braking", &p->phase[TS_PITCH_BRAKING]);
+	ts_json_int(j, "pitch_integrator_steps", p->steps);
+	ts_json_close(j, '}');
+}
+
+static void json_dynamics(struct ts_json *j, const struct ts_run_dynamics *d)
+{
+	ts_json_open(j, "dynamics", '{');
+	if (d->vehicle)
+		ts_json_str(j, "vehicle", d->vehicle);
+	ts_json_open(j, "modes", '[');
+	for (size_t k = 0; k < d->nmodes; k++) {
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "name", d->modes[k].name);
+		ts_json_num(j, "frequency_hz", d->modes[k].f_hz);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+	ts_json_open(j, "stretches", '[');
+	for (size_t k = 0; k < d->nstretches; k++) {
+		const struct ts_stretch *x = &d->stretches[k];
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "excitation", x->excitation);
+		ts_json_str(j, "target", x->target);
+		ts_json_num(j, "from_m", x->from_m);
+		ts_json_num(j, "to_m", x->to_m);
+		ts_json_num(j, "duration_s", x->duration_s);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+	if (d->susp)
+		json_pitch(j, d);
+	ts_json_close(j, '}');
+}
+
+int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
+			     double *f)
+{
+	if (!v->has_traction || !v->suspension.present)
+		return 0;
+	const struct ts_adhesion *ad =
+		o->adhesion.model == TS_ADH_VEHICLE ? &v->adhesion : &o->adhesion;
+	*mu = ts_phys_adhesion_mu(ad, 0);
+	*f = ts_pitch_adhesion_factor(&v->suspension, v->adhesive_mass_kg / v->mass_kg, *mu);
+	return 1;
+}
+
+/* --load-transfer: the adhesion limit at the start of each unit it reduces */
+static void json_load_transfer(struct ts_json *j, const struct ts_train *t,
+			       const struct ts_phys_opts *o)
+{
+	ts_json_open(j, "load_transfer", '[');
+	for (size_t g = 0; g < t->ngroups; g++) {
+		const struct ts_vehicle *v = t->groups[g].v;
+		double mu, f;
+		if (!ts_report_start_transfer(v, o, &mu, &f))
+			continue;
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "vehicle", v->id);
+		ts_json_num(j, "drawbar_height_m", v->suspension.drawbar_height_m);
+		ts_json_num(j, "wheelbase_m", v->suspension.L1_m + v->suspension.L2_m);
+		ts_json_num(j, "adhesion_at_start", mu);
+		ts_json_num(j, "adhesion_factor_at_start", f);
+		ts_json_num(j, "adhesion_limit_at_start_kn",
+			    isinf(mu) ? INFINITY : f * mu * o->gravity_mps2 * v->adhesive_mass_kg / 1000);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+}
+
+/* the stops and the sections of a run, two lists */
+static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
+				const struct ts_sim_result *r)
+{
+	ts_json_open(j, "stops", '[');
+	for (size_t i = 0; i < r->nstops; i++) {
+		const struct ts_stop_result *s = &r->stops[i];
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "name", s->name);
+		ts_json_num(j, "position_m", s->position_m);
+		ts_json_num(j, "arrival_s", s->arrival_s);
+		ts_json_num(j, "departure_s", s->departure_s);
+		ts_json_num(j, "stop_error_m", s->stop_error_m);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+	ts_json_open(j, "sections", '[');
+	for (size_t i = 0; i < r->nsections; i++) {
+		const struct ts_section_result *s = &r->sections[i];
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "from", rt->stops[s->from].name);
+		ts_json_str(j, "to", rt->stops[s->to].name);
+		ts_json_num(j, "distance_m", s->distance_m);
+		ts_json_num(j, "running_time_s", s->running_time_s);
+		ts_json_num(j, "energy_wheel_kwh", kwh(s->energy_wheel_J));
+		ts_json_num(j, "energy_braking_kwh", kwh(s->energy_braking_J));
+		ts_json_num(j, "energy_regen_kwh", kwh(s->energy_regen_J));
+		ts_json_num(j, "energy_aux_kwh", kwh(s->energy_aux_J));
+		ts_json_num(j, "energy_input_kwh", kwh(s->energy_input_J));
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+}
+
+void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
+			const struct ts_sim_opts *o, const struct ts_sim_result *r,
+			const struct ts_run_dynamics *d)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "route", rt->name);
+	ts_json_str(&j, "train", t->spec);
+	ts_report_vehicle_files(&j, t);
+	ts_json_num(&j, "mass_t", t->mass_kg / 1000);
+	ts_json_num(&j, "length_m", t->length_m);
+	ts_json_num(&j, "run_time_s", r->run_time_s);
+	ts_json_num(&j, "running_time_s", r->running_time_s);
+	ts_json_num(&j, "distance_m", r->distance_m);
+	ts_json_num(&j, "average_speed_kmh",
+		    r->running_time_s > 0 ? r->distance_m / r->running_time_s * 3.6 : 0);
+	ts_json_num(&j, "max_speed_kmh", r->max_speed_mps * 3.6);
+	ts_json_num(&j, "energy_wheel_kwh", kwh(r->energy_wheel_J));
+	ts_json_num(&j, "energy_braking_kwh", kwh(r->energy_braking_J));
+	ts_json_num(&j, "energy_electric_braking_kwh", kwh(r->energy_electric_brake_J));
+	ts_json_num(&j, "energy_friction_braking_kwh",
+		    kwh(r->energy_braking_J - r->energy_electric_brake_J));
+	ts_json_num(&j, "energy_regen_kwh", kwh(r->energy_regen_J));
+	ts_json_num(&j, "energy_aux_kwh", kwh(r->energy_aux_J));
+	ts_json_num(&j, "energy_input_kwh", kwh(r->energy_input_J));
+	ts_json_str(&j, "energy_input_is", r->diesel ? "fuel" : "pantograph");
+	ts_json_num(&j, "energy_input_kwh_per_train_km",
+		    r->distance_m > 0 ? kwh(r->energy_input_J) / (r->distance_m / 1000) : 0);
+	ts_json_num(&j, "energy_resistance_kwh", kwh(r->energy_resistance_J));
+	ts_json_num(&j, "energy_potential_kwh", kwh(r->energy_potential_J));
+	ts_json_num(&j, "max_stop_error_m", r->max_stop_error_m);
+	if (o->min_speed_mps > 0) {
+		ts_json_num(&j, "min_speed_kmh", o->min_speed_mps * 3.6);
+		ts_json_num(&j, "min_speed_in_force_km", r->min_speed_in_force_m / 1000);
+	}
+	ts_report_warnings(&j, r->nwarnings, r->warnings);
+	ts_json_int(&j, "integrator_steps", r->steps);
+	ts_json_int(&j, "rhs_evaluations", r->rhs_evals);
+	json_stops_sections(&j, rt, r);
+	if (o->phys.load_transfer)
+		json_load_transfer(&j, t, &o->phys);
+	if (d)
+		json_dynamics(&j, d);
+	ts_json_close(&j, '}');
 }

@@ -1,11 +1,157 @@
 /* report_text.c - the text summaries trainsim prints on stdout: aligned
  * columns for a reader, the same figures as the JSON objects of
  * report_json.c. */
+#include <math.h>
+#include <stdio.h>
+
 #include "trainsim/report.h"
+#include "internal.h"
+
+static double kwh(double j)
+{
+	return j / 3.6e6;
+}
+
+/* @s seconds as h:mm:ss, rounded to the second */
+static void hms(char *buf, size_t n, double s)
+{
+	long t = lround(s);
+	snprintf(buf, n, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+}
 
 void ts_report_text_warnings(struct ts_buf *b, int width, int n,
 			     const char (*w)[TS_SIM_WARNING_LEN])
 {
 	for (int i = 0; i < n; i++)
 		ts_buf_printf(b, "%-*s%s\n", width, "warning", w[i]);
+}
+
+/* ---- a run ---- */
+
+static const char *wheelset_name(int w)
+{
+	return w == 1 ? "front" : w == 2 ? "rear" : "";
+}
+
+static void text_phase(struct ts_buf *b, const char *name, const struct ts_pitch_phase *p)
+{
+	if (!p->pitch.found) {
+		ts_buf_printf(b, "  %-9s none\n", name);
+		return;
+	}
+	ts_buf_printf(b, "  %-9s largest force %.2f kN (quasi-static transfer %.2f kN)\n", name,
+		      p->max_force_N / 1000, p->quasi_static_transfer_N / 1000);
+	ts_buf_printf(b, "            pitch %+.4f mrad at %.3f km (%.1f s)\n", p->pitch.value * 1000,
+		      p->pitch.s_m / 1000, p->pitch.t_s);
+	ts_buf_printf(b, "            load transfer %+.2f kN at %.3f km (%.1f s)\n",
+		      p->transfer.value / 1000, p->transfer.s_m / 1000, p->transfer.t_s);
+	ts_buf_printf(b, "            smallest wheel load %.2f kN (%s) at %.3f km (%.1f s)\n",
+		      p->min_load.value / 1000, wheelset_name(p->min_load.wheelset),
+		      p->min_load.s_m / 1000, p->min_load.t_s);
+}
+
+static void text_pitch(struct ts_buf *b, const struct ts_run_dynamics *d)
+{
+	const struct ts_pitch_result *p = d->pitch;
+	const struct ts_suspension *s = d->susp;
+	ts_buf_printf(b, "\npitch and load transfer (%s, %s, drawbar %.2f m below the centre of mass, "
+			 "wheelbase %.2f m;\n  static wheel loads front %.2f kN, rear %.2f kN):\n",
+		      d->vehicle, p->rigid_rods ? "2-DOF, rigid traction rods" : "3-DOF",
+		      s->drawbar_height_m, s->L1_m + s->L2_m, p->q_static_N[0] / 1000,
+		      p->q_static_N[1] / 1000);
+	text_phase(b, "traction", &p->phase[TS_PITCH_TRACTION]);
+	text_phase(b, "braking", &p->phase[TS_PITCH_BRAKING]);
+}
+
+static void text_dynamics(struct ts_buf *b, const struct ts_run_dynamics *d)
+{
+	ts_buf_printf(b, "\nresonance stretches%s%s:\n", d->vehicle ? " (modes of " : "",
+		      d->vehicle ? d->vehicle : "");
+	if (d->vehicle)
+		ts_buf_printf(b, "  %s %.2f Hz, %s %.2f Hz)\n", d->modes[0].name, d->modes[0].f_hz,
+			      d->modes[1].name, d->modes[1].f_hz);
+	for (size_t k = 0; k < d->nstretches; k++)
+		ts_buf_printf(b, "  %-28s %-26s %9.3f to %9.3f km, %7.1f s\n",
+			      d->stretches[k].excitation, d->stretches[k].target,
+			      d->stretches[k].from_m / 1000, d->stretches[k].to_m / 1000,
+			      d->stretches[k].duration_s);
+	if (!d->nstretches)
+		ts_buf_printf(b, "  none\n");
+	if (d->susp)
+		text_pitch(b, d);
+	else
+		ts_buf_printf(b, "\npitch and load transfer: no vehicle of the train has "
+				 "a suspension block\n");
+}
+
+static void text_load_transfer(struct ts_buf *b, const struct ts_train *t,
+			       const struct ts_phys_opts *o)
+{
+	ts_buf_printf(b, "\nload transfer (adhesion of the most unloaded wheelset):\n");
+	for (size_t g = 0; g < t->ngroups; g++) {
+		const struct ts_vehicle *v = t->groups[g].v;
+		double mu, f;
+		if (!ts_report_start_transfer(v, o, &mu, &f))
+			continue;
+		ts_buf_printf(b, "  %-20s drawbar %.2f m, wheelbase %.2f m: at the start mu %.4f, "
+				 "limit x %.4f = %.2f kN\n",
+			      v->id, v->suspension.drawbar_height_m,
+			      v->suspension.L1_m + v->suspension.L2_m, mu, f,
+			      f * mu * o->gravity_mps2 * v->adhesive_mass_kg / 1000);
+	}
+}
+
+/* the stops with the section that ends at each */
+static void text_stops(struct ts_buf *b, const struct ts_sim_result *r)
+{
+	char a[32], d[32];
+	ts_buf_printf(b, "\n%-20s %10s %10s %10s %12s %12s\n", "stop", "km", "arrival",
+		      "departure", "section s", "section kWh");
+	for (size_t i = 0; i < r->nstops; i++) {
+		const struct ts_stop_result *s = &r->stops[i];
+		hms(a, sizeof a, s->arrival_s);
+		hms(d, sizeof d, s->departure_s);
+		if (i == 0)
+			ts_buf_printf(b, "%-20s %10.3f %10s %10s\n", s->name, s->position_m / 1000,
+				      "", d);
+		else
+			ts_buf_printf(b, "%-20s %10.3f %10s %10s %12.1f %12.1f\n", s->name,
+				      s->position_m / 1000, a, i + 1 < r->nstops ? d : "",
+				      r->sections[i - 1].running_time_s,
+				      kwh(r->sections[i - 1].energy_input_J));
+	}
+}
+
+void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
+			const struct ts_sim_opts *o, const struct ts_sim_result *r,
+			const struct ts_run_dynamics *dyn)
+{
+	char a[32];
+	hms(a, sizeof a, r->run_time_s);
+	ts_buf_printf(b, "route          %s\n", rt->name);
+	ts_buf_printf(b, "train          %s (%.1f t, %.1f m)\n", t->spec, t->mass_kg / 1000,
+		      t->length_m);
+	ts_buf_printf(b, "run time       %s (%.1f s), moving %.1f s\n", a, r->run_time_s,
+		      r->running_time_s);
+	ts_buf_printf(b, "distance       %.3f km\n", r->distance_m / 1000);
+	ts_buf_printf(b, "speed          average %.1f km/h (moving), maximum %.1f km/h\n",
+		      r->running_time_s > 0 ? r->distance_m / r->running_time_s * 3.6 : 0,
+		      r->max_speed_mps * 3.6);
+	ts_buf_printf(b, "energy         at the wheel %.1f kWh, braking %.1f kWh "
+			 "(electric %.1f, friction %.1f)\n",
+		      kwh(r->energy_wheel_J), kwh(r->energy_braking_J),
+		      kwh(r->energy_electric_brake_J),
+		      kwh(r->energy_braking_J - r->energy_electric_brake_J));
+	ts_buf_printf(b, "               regenerated %.1f kWh, auxiliaries %.1f kWh\n",
+		      kwh(r->energy_regen_J), kwh(r->energy_aux_J));
+	ts_buf_printf(b, "               %s %.1f kWh, %.2f kWh per train-km\n",
+		      r->diesel ? "fuel" : "at the pantograph", kwh(r->energy_input_J),
+		      r->distance_m >= TS_RES_LENGTH_M ? kwh(r->energy_input_J) / (r->distance_m / 1000)
+							 : 0);
+	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
+	text_stops(b, r);
+	if (dyn)
+		text_dynamics(b, dyn);
+	if (o->phys.load_transfer)
+		text_load_transfer(b, t, &o->phys);
 }

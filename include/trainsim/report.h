@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "trainsim/output.h"
+#include "trainsim/pitch.h"
 #include "trainsim/sim.h"
 #include "trainsim/stock.h"
 
@@ -26,6 +27,42 @@ void ts_report_vehicle_files(struct ts_json *j, const struct ts_train *t);
 /** "warnings": [...]: the @n sentences @w (a JSON list, empty when @n is
  * 0), into the open object @j. */
 void ts_report_warnings(struct ts_json *j, int n, const char (*w)[TS_SIM_WARNING_LEN]);
+
+/* ---- a run (`trainsim run`) ---- */
+
+/**
+ * What `trainsim run --dynamics` found, all borrowed: the stretches of the
+ * run where an excitation meets a track resonance range or a mode of the
+ * followed vehicle, and that vehicle's modes and pitch response.  A train
+ * without a suspension block has @vehicle, @susp and @pitch NULL and no
+ * modes.
+ */
+struct ts_run_dynamics {
+	const char *vehicle;                 /* id of the followed vehicle */
+	const struct ts_suspension *susp;    /* its suspension block */
+	const struct ts_pitch_result *pitch; /* its pitch under the run's forces */
+	size_t nmodes;
+	const struct ts_mode *modes;         /* [nmodes]: its bounce and pitch modes */
+	size_t nstretches;
+	const struct ts_stretch *stretches;  /* [nstretches], along the run */
+};
+
+/**
+ * The JSON object of `trainsim run --json` (and its summary.json) for the
+ * run @r of @train over @route made with @opts (its phys.load_transfer adds
+ * "load_transfer", a min_speed_mps > 0 the minimum-speed keys), with the
+ * "dynamics" object of @dyn (NULL: none).  Keys and units: docs/FORMATS.md.
+ */
+void ts_report_run_json(struct ts_buf *b, const struct ts_route *route,
+			const struct ts_train *train, const struct ts_sim_opts *opts,
+			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn);
+
+/** The text summary of `trainsim run` for the same run: totals, warnings,
+ * the stops with their sections, then with @dyn the resonance stretches
+ * and the pitch, with load transfer the adhesion limits at the start. */
+void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
+			const struct ts_train *train, const struct ts_sim_opts *opts,
+			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn);
 
 /* ---- text (report_text.c) ---- */
 
