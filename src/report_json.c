@@ -224,3 +224,89 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 		json_dynamics(&j, d);
 	ts_json_close(&j, '}');
 }
+
+/* ---- a timetable ---- */
+
+static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
+			    const struct ts_route *rt, const struct ts_tt_check *c, size_t i)
+{
+	const struct ts_tt_section *s = &c->sections[i];
+	double slack = s->scheduled_s - s->eco.minimum_s;
+	ts_json_open(j, NULL, '{');
+	ts_json_str(j, "from", rt->stops[i].name);
+	ts_json_str(j, "to", rt->stops[i + 1].name);
+	ts_json_num(j, "scheduled_s", s->scheduled_s);
+	ts_json_num(j, "minimum_s", s->eco.minimum_s);
+	ts_json_num(j, "slack_s", slack);
+	ts_json_num(j, "slack_percent", 100 * slack / s->eco.minimum_s);
+	ts_json_bool(j, "feasible", slack >= 0);
+	ts_json_num(j, "missing_s", slack < 0 ? -slack : 0);
+	if (tt->supplement != TS_SUPP_NONE) {
+		ts_json_num(j, "supplement_required_s", s->required_s);
+		ts_json_bool(j, "supplement_met", slack >= s->required_s);
+	}
+	ts_json_num(j, "energy_minimum_kwh", kwh(s->eco.energy_minimum_J));
+	if (c->eco) {
+		ts_json_num(j, "eco_s", s->eco.eco_s);
+		ts_json_num(j, "energy_eco_kwh", kwh(s->eco.energy_eco_J));
+		ts_json_str(j, "eco_method", s->eco.eco_method);
+		ts_json_num(j, "eco_cruise_kmh", s->eco.eco.cruise_mps * 3.6);
+		ts_json_num(j, "eco_coast_from_m", s->eco.eco.coast_from_m);
+		ts_json_num(j, "allowed_s", s->allowed_s);
+		ts_json_num(j, "arrival_error_s", s->eco.eco_s - s->allowed_s);
+		ts_json_num(j, "linear_s", s->eco.linear_s);
+		ts_json_num(j, "energy_linear_kwh", kwh(s->eco.energy_linear_J));
+		ts_json_num(j, "mareco_s", s->eco.mareco_s);
+		ts_json_num(j, "energy_mareco_kwh", kwh(s->eco.energy_mareco_J));
+		ts_json_num(j, "saving_percent",
+			    100 * (1 - s->eco.energy_eco_J / s->eco.energy_minimum_J));
+		ts_json_int(j, "simulations", s->eco.evaluations);
+	}
+	ts_json_close(j, '}');
+}
+
+void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
+			      const struct ts_route *rt, const struct ts_train *t,
+			      const struct ts_tt_check *c)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "timetable", tt->name);
+	ts_json_str(&j, "route", rt->name);
+	ts_json_str(&j, "train", t->spec);
+	ts_report_vehicle_files(&j, t);
+	ts_json_open(&j, "sections", '[');
+	for (size_t i = 0; i < c->nsections; i++)
+		json_tt_section(&j, tt, rt, c, i);
+	ts_json_close(&j, ']');
+	ts_json_open(&j, "totals", '{');
+	ts_json_num(&j, "scheduled_s", c->totals.scheduled_s);
+	ts_json_num(&j, "minimum_s", c->totals.minimum_s);
+	ts_json_num(&j, "slack_s", c->totals.scheduled_s - c->totals.minimum_s);
+	ts_json_bool(&j, "feasible", c->totals.feasible);
+	ts_json_num(&j, "energy_minimum_kwh", kwh(c->totals.energy_minimum_J));
+	if (c->eco) {
+		ts_json_num(&j, "eco_s", c->totals.eco_s);
+		ts_json_num(&j, "energy_eco_kwh", kwh(c->totals.energy_eco_J));
+		ts_json_num(&j, "energy_linear_kwh", kwh(c->totals.energy_linear_J));
+		ts_json_num(&j, "energy_mareco_kwh", kwh(c->totals.energy_mareco_J));
+		ts_json_num(&j, "saving_percent",
+			    100 * (1 - c->totals.energy_eco_J / c->totals.energy_minimum_J));
+	}
+	ts_json_close(&j, '}');
+	ts_json_open(&j, "stops", '[');
+	for (size_t k = 0; k < tt->nstops; k++) {
+		ts_json_open(&j, NULL, '{');
+		ts_json_str(&j, "name", tt->stops[k].name);
+		ts_json_num(&j, "scheduled_arrival_s", tt->stops[k].arrive_s);
+		ts_json_num(&j, "scheduled_departure_s", tt->stops[k].depart_s);
+		ts_json_num(&j, "minimum_arrival_s", c->minimum_arrival_s[k]);
+		ts_json_num(&j, "minimum_departure_s", c->minimum_departure_s[k]);
+		ts_json_num(&j, "driven_arrival_s", c->driven_arrival_s[k]);
+		ts_json_num(&j, "driven_departure_s", c->driven_departure_s[k]);
+		ts_json_close(&j, '}');
+	}
+	ts_json_close(&j, ']');
+	ts_json_close(&j, '}');
+}

@@ -155,3 +155,88 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 	if (o->phys.load_transfer)
 		text_load_transfer(b, t, &o->phys);
 }
+
+/* ---- a timetable ---- */
+
+/* 100 @num / @den right-aligned in @w columns, or "-" where it is no
+ * number (a section that takes no energy saves no share of it) */
+static const char *pct(char *buf, size_t n, int w, double num, double den)
+{
+	double p = 100 * num / den;
+	if (den != 0 && isfinite(p))
+		snprintf(buf, n, "%*.1f", w, p);
+	else
+		snprintf(buf, n, "%*s", w, "-");
+	return buf;
+}
+
+static void text_tt_section(struct ts_buf *b, const struct ts_timetable *tt,
+			    const struct ts_route *rt, const struct ts_tt_check *c, size_t i)
+{
+	const struct ts_tt_section *s = &c->sections[i];
+	double slack = s->scheduled_s - s->eco.minimum_s;
+	char p1[32], p2[32];
+	ts_buf_printf(b, "%-10.10s %-10.10s %9.1f %9.1f %8.1f %s %10.1f", rt->stops[i].name,
+		      rt->stops[i + 1].name, s->scheduled_s, s->eco.minimum_s, slack,
+		      pct(p1, sizeof p1, 7, slack, s->eco.minimum_s), kwh(s->eco.energy_minimum_J));
+	if (c->eco)
+		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s %-7s", s->eco.eco_s,
+			      kwh(s->eco.energy_eco_J), kwh(s->eco.energy_linear_J),
+			      kwh(s->eco.energy_mareco_J),
+			      pct(p2, sizeof p2, 7, s->eco.energy_minimum_J - s->eco.energy_eco_J,
+				  s->eco.energy_minimum_J),
+			      s->eco.eco_method);
+	if (slack < 0)
+		ts_buf_printf(b, "  INFEASIBLE: lacks %.1f s", -slack);
+	else if (tt->supplement != TS_SUPP_NONE && slack < s->required_s)
+		ts_buf_printf(b, "  supplement short by %.1f s", s->required_s - slack);
+	ts_buf_printf(b, "\n");
+}
+
+/* the scheduled, minimum-time and driven clock times at every stop */
+static void text_tt_stops(struct ts_buf *b, const struct ts_timetable *tt,
+			  const struct ts_tt_check *c)
+{
+	char a[16], d[16], ma[16], md[16], da[16], dd[16];
+	ts_buf_printf(b, "\n\n%-12s %10s %10s %10s %10s %10s %10s\n", "stop", "sched arr",
+		      "sched dep", "min arr", "min dep", "drv arr", "drv dep");
+	for (size_t k = 0; k < tt->nstops; k++) {
+		const struct ts_tt_stop *s = &tt->stops[k];
+		ts_clock(a, sizeof a, s->arrive_s);
+		ts_clock(d, sizeof d, s->depart_s);
+		ts_clock(ma, sizeof ma, c->minimum_arrival_s[k]);
+		ts_clock(md, sizeof md, c->minimum_departure_s[k]);
+		ts_clock(da, sizeof da, c->driven_arrival_s[k]);
+		ts_clock(dd, sizeof dd, c->driven_departure_s[k]);
+		ts_buf_printf(b, "%-12.12s %10s %10s %10s %10s %10s %10s\n", s->name, k ? a : "",
+			      isnan(s->depart_s) ? "" : d, k ? ma : "",
+			      isnan(c->minimum_departure_s[k]) ? "" : md, k ? da : "",
+			      isnan(c->driven_departure_s[k]) ? "" : dd);
+	}
+}
+
+void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
+			      const struct ts_route *rt, const struct ts_train *t,
+			      const struct ts_tt_check *c)
+{
+	ts_buf_printf(b, "timetable  %s\nroute      %s\ntrain      %s\n\n", tt->name, rt->name,
+		      t->spec);
+	ts_buf_printf(b, "%-10s %-10s %9s %9s %8s %7s %10s", "from", "to", "sched s", "min s",
+		      "slack s", "slack%", "min kWh");
+	if (c->eco)
+		ts_buf_printf(b, " %9s %9s %9s %9s %7s %-7s", "eco s", "eco kWh", "lin kWh",
+			      "mar kWh", "save%", "method");
+	ts_buf_printf(b, "\n");
+	for (size_t i = 0; i < c->nsections; i++)
+		text_tt_section(b, tt, rt, c, i);
+	double T_sch = c->totals.scheduled_s, T_min = c->totals.minimum_s;
+	double E_min = c->totals.energy_minimum_J, E_eco = c->totals.energy_eco_J;
+	char p1[32], p2[32];
+	ts_buf_printf(b, "%-10s %-10s %9.1f %9.1f %8.1f %s %10.1f", "total", "", T_sch, T_min,
+		      T_sch - T_min, pct(p1, sizeof p1, 7, T_sch - T_min, T_min), kwh(E_min));
+	if (c->eco)
+		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s", c->totals.eco_s, kwh(E_eco),
+			      kwh(c->totals.energy_linear_J), kwh(c->totals.energy_mareco_J),
+			      pct(p2, sizeof p2, 7, E_min - E_eco, E_min));
+	text_tt_stops(b, tt, c);
+}

@@ -10,6 +10,7 @@
 #include "trainsim/pitch.h"
 #include "trainsim/sim.h"
 #include "trainsim/stock.h"
+#include "trainsim/timetable.h"
 
 /* Every writer here appends to @b (init with TS_BUF_INIT, release with
  * ts_buf_release) and borrows its other arguments for the call only; an
@@ -63,6 +64,23 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *route,
 void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
 			const struct ts_train *train, const struct ts_sim_opts *opts,
 			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn);
+
+/* ---- a timetable (`trainsim timetable`) ---- */
+
+/** The JSON object of `trainsim timetable --json` (and its summary.json)
+ * for check @c of timetable @tt over @route by @train: "sections" (with
+ * the eco keys when @c was checked with eco, the supplement keys when @tt
+ * requires one), "totals" and "stops" with their clock times. */
+void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
+			      const struct ts_route *route, const struct ts_train *train,
+			      const struct ts_tt_check *c);
+
+/** The text of `trainsim timetable`: one line per section (flagged
+ * INFEASIBLE with the seconds it lacks, or short of its supplement), the
+ * totals, and the clock times at every stop. */
+void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
+			      const struct ts_route *route, const struct ts_train *train,
+			      const struct ts_tt_check *c);
 
 /* ---- text (report_text.c) ---- */
 

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "trainsim/opt.h"
 #include "trainsim/sim.h"
 
 struct ts_tt_stop {
@@ -43,5 +44,81 @@ enum ts_status ts_timetable_bind(struct ts_timetable *t, const struct ts_route *
 
 /** Format seconds since midnight as hh:mm:ss (rounded to the second). */
 void ts_clock(char *buf, size_t n, double s);
+
+/* ---- the check (timetable_check.c) ---- */
+
+/** One section of a checked timetable, from stop i to stop i + 1. */
+struct ts_tt_section {
+	double scheduled_s;    /* scheduled arrival - scheduled departure */
+	double allowed_s;      /* scheduled arrival - when the train really left (later than
+				  scheduled after an infeasible section): what it may take */
+	double required_s;     /* the required running-time supplement (0 without one) */
+	struct ts_eco_section eco;  /* minimum_s and energy_minimum_J; with eco the eco
+				       driving and its two simpler ways beside it; without,
+				       eco_s and energy_eco_J are the minimum's, eco is
+				       TS_DRIVE_INIT and the rest 0 (eco_method NULL) */
+};
+
+/** What to check (init with TS_TT_CHECK_OPTS_INIT). */
+struct ts_tt_check_opts {
+	struct ts_sim_opts sim;  /* the options the section simulator was made with; the
+				    recorded runs use them with record on */
+	struct ts_opt_opts opt;  /* the eco search's settings */
+	int eco;                 /* drive each section with slack for the least energy
+				    while arriving on time (ts_opt_eco_section) */
+	int record;              /* also run the whole driven course with record on */
+	int record_fastest;      /* with record and eco, also the minimum-time course */
+};
+#define TS_TT_CHECK_OPTS_INIT {TS_SIM_OPTS_INIT, TS_OPT_OPTS_INIT, 0, 0, 0}
+
+/** A checked timetable: caller-owned, filled by ts_timetable_check, freed by
+ * ts_timetable_check_release.  Times in s, clock times in s since midnight,
+ * energies in J (input energy: pantograph or fuel). */
+struct ts_tt_check {
+	int eco;                        /* the sections were driven for the least energy */
+	size_t nsections;               /* the timetable's stops less one */
+	struct ts_tt_section *sections; /* [nsections] */
+	struct ts_drive *drives;        /* [nsections]: each section's eco drive, or
+					   TS_DRIVE_INIT without eco */
+	/* The clock times at each of the nsections + 1 stops of the
+	 * minimum-time run and of the driven run: each departs on time, dwells
+	 * as the timetable says, and never departs before its scheduled time.
+	 * The arrival at the first stop and the departure from the last are
+	 * NAN. */
+	double *minimum_arrival_s, *minimum_departure_s;
+	double *driven_arrival_s, *driven_departure_s;
+	struct {
+		double scheduled_s, minimum_s, eco_s;
+		double energy_minimum_J, energy_eco_J, energy_linear_J, energy_mareco_J;
+		int feasible;           /* every section's scheduled time is at least its
+					   minimum */
+	} totals;
+	/* with record: the course driven as @drives, and with record_fastest
+	 * and eco the minimum-time course, both over the route with the
+	 * timetable's dwells at its stops (whose names they borrow from the
+	 * route); zeroed otherwise */
+	struct ts_sim_result driven, fastest;
+};
+
+/**
+ * Check timetable @tt (bound to @route by ts_timetable_bind) for @train:
+ * every section against the technical minimum running time of @sim (made
+ * by ts_sim_new for @route and @train with @o->sim), each section allowed
+ * until its scheduled arrival counted from when the train really left,
+ * the required supplement of @tt (a share of the minimum time, or minutes
+ * per 100 km of the section), the clock times of both runs and the
+ * totals; with @o->eco each section with slack driven for the least
+ * energy.  The dwells at the stops are the timetable's (scheduled
+ * departure - scheduled arrival): the route's own are not used and
+ * @route is not changed.  Fills @out (release with
+ * ts_timetable_check_release, also after a failure, which leaves what was
+ * done); a section the train cannot run is the simulator's error.
+ */
+enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable *tt,
+				  const struct ts_route *route, const struct ts_train *train,
+				  const struct ts_tt_check_opts *o, struct ts_tt_check *out,
+				  struct ts_err *e);
+/** Free what @c holds and zero it; a zeroed struct is allowed. */
+void ts_timetable_check_release(struct ts_tt_check *c);
 
 #endif

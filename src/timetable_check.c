@@ -1,0 +1,168 @@
+/* timetable_check.c - a timetable against the technical minimum running
+ * time, section by section: slack, the required supplement, clock times,
+ * totals, and with eco the driving that keeps the schedule on least energy.
+ *
+ * Section i (stop i to stop i + 1) is scheduled for
+ *   T_sch,i = arrive_{i+1} - depart_i
+ * and may take, counted from when the train really left stop i,
+ *   T_allowed,i = arrive_{i+1} - leave_i,
+ *   leave_0 = depart_0,  leave_{i+1} = max(depart_{i+1}, leave_i + T_i + dwell_{i+1}),
+ *   dwell_k = depart_k - arrive_k,
+ * T_i the time the section is driven in (eco or minimum); a late train
+ * keeps its dwell and leaves as soon as it may.  The supplement it must
+ * hold over its minimum time T_min,i is
+ *   T_req,i = p / 100 T_min,i           (p %)
+ *   T_req,i = q d_i / 100 km            (q s per 100 km, d_i its length).
+ * The clock times of a run follow the same rule from its section times. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "trainsim/timetable.h"
+
+void ts_timetable_check_release(struct ts_tt_check *c)
+{
+	free(c->sections);
+	free(c->drives);
+	free(c->minimum_arrival_s);
+	ts_sim_result_release(&c->driven);
+	ts_sim_result_release(&c->fastest);
+	memset(c, 0, sizeof *c);
+}
+
+/* Arrival and departure clock times of a run whose section times are @run_s:
+ * it departs on time, and never before the scheduled departure. */
+static void clock_times(const struct ts_timetable *tt, const double *run_s, double *arr,
+			double *dep)
+{
+	dep[0] = tt->stops[0].depart_s;
+	arr[0] = NAN;
+	for (size_t k = 1; k < tt->nstops; k++) {
+		arr[k] = dep[k - 1] + run_s[k - 1];
+		double dwell = isnan(tt->stops[k].depart_s) ? NAN
+							    : tt->stops[k].depart_s - tt->stops[k].arrive_s;
+		dep[k] = isnan(dwell) ? NAN
+				      : fmax(tt->stops[k].depart_s, arr[k] + dwell);
+	}
+}
+
+/* Section @i in minimum time, reported as an eco section without eco */
+static enum ts_status fastest_section(struct ts_sim *sim, size_t i, struct ts_eco_section *out,
+				      struct ts_err *e)
+{
+	struct ts_section_result r;
+	enum ts_status st = ts_sim_run_section(sim, i, NULL, &r, e);
+	if (st)
+		return st;
+	out->minimum_s = out->eco_s = r.running_time_s;
+	out->energy_minimum_J = out->energy_eco_J = r.energy_input_J;
+	struct ts_drive fastest = TS_DRIVE_INIT;
+	out->eco = fastest;
+	return TS_OK;
+}
+
+/* The sections one after the other, each allowed until its scheduled
+ * arrival from when the train really left (later after an infeasible one) */
+static enum ts_status check_sections(struct ts_sim *sim, const struct ts_timetable *tt,
+				     const struct ts_route *rt, const struct ts_train *t,
+				     const struct ts_tt_check_opts *o, struct ts_tt_check *c,
+				     struct ts_err *e)
+{
+	double leave = tt->stops[0].depart_s;
+	for (size_t i = 0; i < c->nsections; i++) {
+		struct ts_tt_section *s = &c->sections[i];
+		s->scheduled_s = tt->stops[i + 1].arrive_s - tt->stops[i].depart_s;
+		s->allowed_s = tt->stops[i + 1].arrive_s - leave;
+		enum ts_status st = o->eco ? ts_opt_eco_section(sim, rt, t, i, s->allowed_s, &o->opt,
+								 &s->eco, e)
+					   : fastest_section(sim, i, &s->eco, e);
+		if (st)
+			return st;
+		double dist_m = rt->stops[i + 1].at_m - rt->stops[i].at_m;
+		s->required_s = tt->supplement == TS_SUPP_PERCENT
+					? s->eco.minimum_s * tt->supplement_value / 100
+				: tt->supplement == TS_SUPP_MIN_PER_100KM
+					? tt->supplement_value * dist_m / 100e3
+					: 0;
+		c->drives[i] = s->eco.eco;
+		if (i + 1 < c->nsections) {
+			double arrive = leave + s->eco.eco_s;
+			double dwell = tt->stops[i + 1].depart_s - tt->stops[i + 1].arrive_s;
+			leave = fmax(tt->stops[i + 1].depart_s, arrive + dwell);
+		}
+	}
+	return TS_OK;
+}
+
+/* The recorded runs over a copy of @rt whose stops dwell as the timetable
+ * says; the results' stop names then point into @rt itself. */
+static enum ts_status record_runs(const struct ts_timetable *tt, const struct ts_route *rt,
+				  const struct ts_train *t, const struct ts_tt_check_opts *o,
+				  struct ts_tt_check *c, struct ts_err *e)
+{
+	struct ts_route dwelt = *rt;
+	dwelt.stops = malloc(rt->nstops * sizeof *dwelt.stops);
+	if (!dwelt.stops)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	memcpy(dwelt.stops, rt->stops, rt->nstops * sizeof *dwelt.stops);
+	for (size_t k = 1; k + 1 < tt->nstops; k++)
+		dwelt.stops[k].dwell_s = tt->stops[k].depart_s - tt->stops[k].arrive_s;
+	struct ts_sim_opts so = o->sim;
+	so.record = 1;
+	struct ts_sim *rec = NULL;
+	enum ts_status st = ts_sim_new(&dwelt, t, &so, &rec, e);
+	if (!st)
+		st = ts_sim_run_drive(rec, c->drives, &c->driven, e);
+	if (!st && o->record_fastest && o->eco)
+		st = ts_sim_run_drive(rec, NULL, &c->fastest, e);
+	ts_sim_free(rec);
+	for (size_t k = 0; k < c->driven.nstops; k++)
+		if (c->driven.stops[k].name)
+			c->driven.stops[k].name = rt->stops[k].name;
+	for (size_t k = 0; k < c->fastest.nstops; k++)
+		if (c->fastest.stops[k].name)
+			c->fastest.stops[k].name = rt->stops[k].name;
+	free(dwelt.stops);
+	return st;
+}
+
+enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable *tt,
+				  const struct ts_route *rt, const struct ts_train *t,
+				  const struct ts_tt_check_opts *o, struct ts_tt_check *c,
+				  struct ts_err *e)
+{
+	memset(c, 0, sizeof *c);
+	c->eco = o->eco;
+	size_t ns = c->nsections = tt->nstops - 1;
+	c->sections = calloc(ns, sizeof *c->sections);
+	c->drives = calloc(ns, sizeof *c->drives);
+	/* the four columns of clock times in one block, then two of section times */
+	double *times = c->minimum_arrival_s = calloc(4 * tt->nstops + 2 * ns, sizeof *times);
+	if (!c->sections || !c->drives || !times)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	c->minimum_departure_s = times + tt->nstops;
+	c->driven_arrival_s = c->minimum_departure_s + tt->nstops;
+	c->driven_departure_s = c->driven_arrival_s + tt->nstops;
+	double *tmin = c->driven_departure_s + tt->nstops, *tdrv = tmin + ns;
+	enum ts_status st = check_sections(sim, tt, rt, t, o, c, e);
+	if (st)
+		return st;
+	for (size_t i = 0; i < ns; i++) {
+		const struct ts_eco_section *x = &c->sections[i].eco;
+		tmin[i] = x->minimum_s;
+		tdrv[i] = x->eco_s;
+		c->totals.scheduled_s += c->sections[i].scheduled_s;
+		c->totals.minimum_s += x->minimum_s;
+		c->totals.eco_s += x->eco_s;
+		c->totals.energy_minimum_J += x->energy_minimum_J;
+		c->totals.energy_eco_J += x->energy_eco_J;
+		c->totals.energy_linear_J += x->energy_linear_J;
+		c->totals.energy_mareco_J += x->energy_mareco_J;
+	}
+	c->totals.feasible = 1;
+	for (size_t i = 0; i < ns; i++)
+		c->totals.feasible &= c->sections[i].scheduled_s >= c->sections[i].eco.minimum_s;
+	clock_times(tt, tmin, c->minimum_arrival_s, c->minimum_departure_s);
+	clock_times(tt, tdrv, c->driven_arrival_s, c->driven_departure_s);
+	return o->record ? record_runs(tt, rt, t, o, c, e) : TS_OK;
+}
