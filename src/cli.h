@@ -141,6 +141,33 @@ enum ts_status cli_write(const struct ts_buf *b, const char *path, struct ts_err
  * one is written alone. */
 int cli_in_set(const char *outdir, const char *name);
 
+/** One file a command writes: a text (@text) or a picture (@text NULL,
+ * drawn by the command's cli_draw), into the --out set or alone. */
+struct cli_output {
+	const char *name;          /* the name in the set, or the path given */
+	int in_set;                /* 1: a member of the --out set */
+	const struct ts_buf *text;
+};
+/** Draw the command's picture at @path (ts_plot_*, with cli_tmps()). */
+typedef enum ts_status (*cli_draw)(const char *path, const void *arg, struct ts_err *e);
+/** The most outputs of one command: summary.json, course.csv, --csv and
+ * the pictures. */
+#define CLI_MAX_OUTPUTS (3 + CLI_MAX_PLOTS)
+/** Add @plots (@n --plot names) to @outs (*@n_outs of them): those
+ * cli_in_set puts in the set of @outdir as members, the others alone. */
+void cli_add_plot_outputs(struct cli_output *outs, size_t *n_outs, const char *outdir,
+			  const char *const *plots, int n);
+/**
+ * The one way a command's files are written: the members of the set, in
+ * the order of @outs, into *@od (begun by ts_outdir_begin; NULL without
+ * --out), which is then committed, swapping the whole set in; then the
+ * outputs named alone, in order.  The first failure is printed (cli_fail)
+ * and ends the writing, the set dropped.  *@od is NULL on return.
+ * Returns 0 or EXIT_INPUT.
+ */
+int cli_write_outputs(struct ts_outdir **od, const struct cli_output *outs, size_t n,
+		      cli_draw draw, const void *arg);
+
 int cmd_forces(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_maxload(int argc, char **argv);

@@ -55,3 +55,48 @@ int cli_in_set(const char *outdir, const char *name)
 {
 	return outdir && name[0] != '/';
 }
+
+void cli_add_plot_outputs(struct cli_output *outs, size_t *n_outs, const char *outdir,
+			  const char *const *plots, int n)
+{
+	for (int i = 0; i < n; i++) {
+		struct cli_output o = {plots[i], cli_in_set(outdir, plots[i]), NULL};
+		outs[(*n_outs)++] = o;
+	}
+}
+
+/* Output @o at @path: its text, or the command's picture */
+static enum ts_status write_one(const struct cli_output *o, const char *path, cli_draw draw,
+				const void *arg, struct ts_err *e)
+{
+	return o->text ? cli_write(o->text, path, e) : draw(path, arg, e);
+}
+
+int cli_write_outputs(struct ts_outdir **od, const struct cli_output *outs, size_t n,
+		      cli_draw draw, const void *arg)
+{
+	struct ts_err e;
+	ts_err_init(&e);
+	char path[4096];
+	for (size_t i = 0; *od && i < n; i++) {
+		if (!outs[i].in_set)
+			continue;
+		if (ts_outdir_path(*od, outs[i].name, path, sizeof path, &e) ||
+		    write_one(&outs[i], path, draw, arg, &e)) {
+			int rc = cli_fail(&e);
+			ts_outdir_abort(*od);
+			*od = NULL;
+			return rc;
+		}
+	}
+	if (*od) {
+		enum ts_status st = ts_outdir_commit(*od, &e);
+		*od = NULL;
+		if (st)
+			return cli_fail(&e);
+	}
+	for (size_t i = 0; i < n; i++)
+		if (!outs[i].in_set && write_one(&outs[i], outs[i].name, draw, arg, &e))
+			return cli_fail(&e);
+	return 0;
+}

@@ -1,9 +1,7 @@
 /* cli_run.c - `trainsim run`: the technical minimum running time and the
  * energy of a train over a route; text summary, JSON, driving-course CSV,
  * run-profile pictures. */
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -81,22 +79,32 @@ enum { OPT_ROUTE = OPT_CMD_BASE, OPT_MASS_MODEL, OPT_RTOL, OPT_CSV, OPT_OUT, OPT
 
 #define MAX_STRETCHES 512
 
-/* --dynamics: the stretches where excitations meet the first suspended
- * vehicle's modes or the track's resonance ranges, and that vehicle's
- * pitch under the run's forces */
-struct dyn_report {
-	int on;
-	size_t nwl, nstretch, nmodes;
-	double wl[9];
-	char names[9][48];
-	struct ts_mode modes[2];
-	const char *vehicle;
-	const struct ts_suspension *susp;
-	struct ts_pitch_result pitch;
-	struct ts_stretch stretch[MAX_STRETCHES];
+struct args {
+	struct cli_common c;
+	struct ts_sim_opts so;
+	const char *route, *csv, *outdir, *vehicle;
+	const char *plots[CLI_MAX_PLOTS];
+	int nplots, dynamics;
+	size_t nwl;
+	double wl[9];            /* sleeper passing (0.6 m), then each --wavelength */
 };
 
-int cmd_run(int argc, char **argv)
+/* --dynamics: the stretches where excitations meet the first suspended
+ * vehicle's modes or the track's resonance ranges, and that vehicle's
+ * pitch under the run's forces; @view shows them to the reports */
+struct dyn_report {
+	int has_pitch;           /* a vehicle to follow was found */
+	size_t group;            /* its group in the train */
+	char names[9][48];
+	struct ts_mode modes[2];
+	struct ts_pitch_result pitch;
+	struct ts_stretch stretch[MAX_STRETCHES];
+	struct ts_run_dynamics view;
+};
+
+/* The command line into *@a: 0 (a->c.help: the help was printed) or
+ * EXIT_USAGE after a usage error, printed. */
+static int parse(int argc, char **argv, struct args *a)
 {
 	static const struct option opts[] = {
 		CLI_COMMON_OPTIONS,
@@ -113,90 +121,191 @@ int cmd_run(int argc, char **argv)
 		{"load-transfer", no_argument, NULL, OPT_LOAD_TRANSFER},
 		{"vehicle", required_argument, NULL, OPT_VEHICLE},
 		{NULL, 0, NULL, 0}};
-	struct cli_common c;
-	cli_common_init(&c, "run");
-	const char *plots[CLI_MAX_PLOTS];
-	int nplots = 0;
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
-	static struct dyn_report dyn;
-	memset(&dyn, 0, sizeof dyn);
-	const char *route_file = NULL, *csv = NULL, *outdir = NULL, *dyn_vehicle = NULL;
+	memset(a, 0, sizeof *a);
+	cli_common_init(&a->c, "run");
+	a->so = so;
 	int opt, load_transfer = 0;
 	optind = 1;
-	while ((opt = cli_next_option(&c, argc, argv, opts)) != -1) {
+	while ((opt = cli_next_option(&a->c, argc, argv, opts)) != -1) {
 		if (opt == CLI_OPT_ERROR)
 			return EXIT_USAGE;
 		switch (opt) {
 		case OPT_ROUTE:
-			route_file = optarg;
+			a->route = optarg;
 			break;
 		case OPT_MASS_MODEL:
-			if (cli_mass_model("run", optarg, &so))
+			if (cli_mass_model("run", optarg, &a->so))
 				return EXIT_USAGE;
 			break;
 		case OPT_RTOL:
-			if (cli_rtol("run", optarg, &so))
+			if (cli_rtol("run", optarg, &a->so))
 				return EXIT_USAGE;
 			break;
 		case OPT_CSV:
-			csv = optarg;
+			a->csv = optarg;
 			break;
 		case OPT_OUT:
-			outdir = optarg;
+			a->outdir = optarg;
 			break;
 		case OPT_MIN_START_ACCEL:
-			if (cli_min_start_accel("run", optarg, &so.min_start_accel_mps2))
+			if (cli_min_start_accel("run", optarg, &a->so.min_start_accel_mps2))
 				return EXIT_USAGE;
 			break;
 		case OPT_MIN_SPEED:
 			if (cli_quantity_in("run", "min-speed", optarg, TS_Q_SPEED, "km/h",
-					    &cli_route_speed_pos, &so.min_speed_mps))
+					    &cli_route_speed_pos, &a->so.min_speed_mps))
 				return EXIT_USAGE;
 			break;
 		case OPT_DYNAMICS:
-			dyn.on = 1;
+			a->dynamics = 1;
 			break;
 		case OPT_LOAD_TRANSFER:
 			load_transfer = 1;
 			break;
 		case OPT_VEHICLE:
-			dyn_vehicle = optarg;
+			a->vehicle = optarg;
 			break;
 		case OPT_WAVELENGTH:
-			if (dyn.nwl == 8)
+			if (a->nwl == 8)
 				return cli_usage("run", "at most 8 --wavelength values");
 			if (cli_quantity_in("run", "wavelength", optarg, TS_Q_LENGTH, "m",
-					    &cli_route_length, &dyn.wl[dyn.nwl + 1]))
+					    &cli_route_length, &a->wl[a->nwl + 1]))
 				return EXIT_USAGE;
-			dyn.nwl++;
+			a->nwl++;
 			break;
 		case OPT_PLOT:
-			if (cli_add_plot("run", plots, &nplots, optarg))
+			if (cli_add_plot("run", a->plots, &a->nplots, optarg))
 				return EXIT_USAGE;
 			break;
 		default:
 			return EXIT_USAGE;
 		}
 	}
-	if (c.help) {
+	if (a->c.help) {
 		fputs(usage, stdout);
 		fputs(usage_options, stdout);
 		return 0;
 	}
 	if (optind < argc)
 		return cli_usage("run", "unexpected argument '%s'", argv[optind]);
-	if (!route_file)
+	if (!a->route)
 		return cli_usage("run", "missing --route FILE");
-	if (!c.train_spec)
+	if (!a->c.train_spec)
 		return cli_usage("run", "missing --train SPEC");
-	if (dyn_vehicle && !dyn.on)
+	if (a->vehicle && !a->dynamics)
 		return cli_usage("run", "--vehicle needs --dynamics");
-	if (dyn.nwl && !dyn.on)
+	if (a->nwl && !a->dynamics)
 		return cli_usage("run", "--wavelength needs --dynamics");
-	so.phys = c.phys;
-	so.phys.load_transfer = load_transfer;
-	so.record = csv || outdir || nplots || dyn.on;
+	a->so.phys = a->c.phys;
+	a->so.phys.load_transfer = load_transfer;
+	a->so.record = a->csv || a->outdir || a->nplots || a->dynamics;
+	return 0;
+}
 
+/* The vehicle --dynamics follows: named (--vehicle: an error when there
+ * is none), or the first with a suspension (none: no pitch). */
+static enum ts_status pick_vehicle(const struct args *a, const struct ts_train *t,
+				   struct dyn_report *d, struct ts_err *e)
+{
+	struct ts_err pe;
+	ts_err_init(&pe);
+	enum ts_status st = ts_pitch_pick(t, a->vehicle, &d->group, a->vehicle ? e : &pe);
+	d->has_pitch = !st;
+	return a->vehicle ? st : TS_OK;
+}
+
+/* --dynamics after the run @res: the modes and pitch of the vehicle
+ * followed, and the stretches where sleeper passing (0.6 m) and the
+ * --wavelength values excite a mode or a track resonance range */
+static enum ts_status dynamics(struct args *a, const struct ts_train *t,
+			       const struct ts_sim_result *res, struct dyn_report *d,
+			       struct ts_err *e)
+{
+	a->wl[0] = 0.6;
+	const char *names[9];
+	for (size_t i = 0; i <= a->nwl; i++) {
+		snprintf(d->names[i], sizeof d->names[i], i ? "wavelength %.3g m"
+							    : "sleeper passing %.2f m", a->wl[i]);
+		names[i] = d->names[i];
+	}
+	struct ts_run_dynamics *v = &d->view;
+	if (d->has_pitch) {
+		const struct ts_vehicle *pv = t->groups[d->group].v;
+		struct ts_pitch_history ph;
+		ts_pitch_history_init(&ph);
+		enum ts_status st = ts_dyn_modes(&pv->suspension, d->modes, e);
+		if (!st)
+			st = ts_pitch_history_from_run(t, d->group, &a->so.phys, res, &ph, e);
+		if (!st)
+			st = ts_pitch_respond(&pv->suspension, a->so.phys.gravity_mps2, &ph, NULL, 0,
+					      &d->pitch, NULL, e);
+		ts_pitch_history_release(&ph);
+		if (st)
+			return st;
+		v->vehicle = pv->id;
+		v->susp = &pv->suspension;
+		v->pitch = &d->pitch;
+		v->nmodes = 2;
+	}
+	v->modes = d->modes;
+	v->stretches = d->stretch;
+	v->nstretches = ts_dyn_stretches(res->trace, res->ntrace, a->wl, names, a->nwl + 1,
+					 d->modes, v->nmodes, 0.1, d->stretch, MAX_STRETCHES);
+	return TS_OK;
+}
+
+/* the run profile with the resonance stretches as bands under the speed */
+struct profile {
+	const struct ts_route *rt;
+	const struct ts_train *t;
+	const struct ts_sim_result *res;
+	size_t nbands;
+	struct ts_plot_band bands[MAX_STRETCHES];
+};
+
+static enum ts_status draw_profile(const char *path, const void *arg, struct ts_err *e)
+{
+	const struct profile *p = arg;
+	return ts_plot_profile_bands(path, p->rt, p->t, p->res, p->bands, p->nbands, NULL,
+				     cli_tmps(), e);
+}
+
+/* The files of a run: summary.json and course.csv in the set of --out,
+ * --csv, and the pictures */
+static int write_files(struct args *a, struct ts_outdir **od, const struct ts_buf *sum,
+		       const struct ts_buf *course, const struct ts_route *rt,
+		       const struct ts_train *t, const struct ts_sim_result *res,
+		       const struct dyn_report *d)
+{
+	static struct profile p;
+	p.rt = rt;
+	p.t = t;
+	p.res = res;
+	p.nbands = 0;
+	for (size_t k = 0; k < d->view.nstretches; k++) {
+		p.bands[p.nbands].from_m = d->stretch[k].from_m;
+		p.bands[p.nbands].to_m = d->stretch[k].to_m;
+		p.bands[p.nbands++].label = d->stretch[k].target;
+	}
+	struct cli_output outs[CLI_MAX_OUTPUTS];
+	size_t n = 0;
+	if (*od) {
+		outs[n++] = (struct cli_output){"summary.json", 1, sum};
+		outs[n++] = (struct cli_output){"course.csv", 1, course};
+	}
+	if (a->csv)
+		outs[n++] = (struct cli_output){a->csv, 0, course};
+	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
+	return cli_write_outputs(od, outs, n, draw_profile, &p);
+}
+
+int cmd_run(int argc, char **argv)
+{
+	static struct args a;
+	int rc = parse(argc, argv, &a);
+	if (rc || a.c.help)
+		return rc;
 	struct ts_err e;
 	ts_err_init(&e);
 	struct ts_route *rt = NULL;
@@ -207,133 +316,35 @@ int cmd_run(int argc, char **argv)
 	memset(&res, 0, sizeof res);
 	struct ts_buf sum = TS_BUF_INIT, course = TS_BUF_INIT, text = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
-	int rc = 0;
-	size_t pitch_group = 0;
-	int has_pitch = 0;
-	if (ts_route_load(route_file, &rt, &e) || !(stock = cli_stock_open(&c, &e)) ||
-	    ts_train_build(stock, c.train_spec, &t, &e) ||
-	    (load_transfer && ts_pitch_check_load_transfer(t, &e))) {
+	static struct dyn_report dyn;
+	memset(&dyn, 0, sizeof dyn);
+	if (ts_route_load(a.route, &rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
+	    ts_train_build(stock, a.c.train_spec, &t, &e) ||
+	    (a.so.phys.load_transfer && ts_pitch_check_load_transfer(t, &e)) ||
+	    (a.dynamics && pick_vehicle(&a, t, &dyn, &e)) ||
+	    /* --out waits here for another run writing DIR, and stages the set */
+	    (a.outdir && ts_outdir_begin(a.outdir, cli_tmps(), &od, &e)) ||
+	    ts_sim_new(rt, t, &a.so, &sim, &e) || ts_sim_run(sim, &res, &e) ||
+	    (a.dynamics && dynamics(&a, t, &res, &dyn, &e))) {
 		if (!e.status)
 			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
 		rc = cli_fail(&e);
 		goto done;
 	}
-	if (dyn.on) {
-		/* the vehicle to follow: named, or the first with a suspension (none: no pitch) */
-		struct ts_err pe;
-		ts_err_init(&pe);
-		if (ts_pitch_pick(t, dyn_vehicle, &pitch_group, dyn_vehicle ? &e : &pe) == TS_OK)
-			has_pitch = 1;
-		else if (dyn_vehicle) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	/* --out waits here for another run writing DIR, and stages the set */
-	if (outdir && ts_outdir_begin(outdir, cli_tmps(), &od, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	if (ts_sim_new(rt, t, &so, &sim, &e)) {
-		if (!e.status)
-			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
-		rc = cli_fail(&e);
-		goto done;
-	}
-	if (ts_sim_run(sim, &res, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	if (dyn.on) {
-		/* sleeper passing (0.6 m) and the --wavelength values */
-		dyn.wl[0] = 0.6;
-		const char *names[9];
-		for (size_t i = 0; i <= dyn.nwl; i++) {
-			snprintf(dyn.names[i], sizeof dyn.names[i], i ? "wavelength %.3g m"
-								       : "sleeper passing %.2f m", dyn.wl[i]);
-			names[i] = dyn.names[i];
-		}
-		if (has_pitch) {
-			const struct ts_vehicle *pv = t->groups[pitch_group].v;
-			struct ts_pitch_history ph;
-			ts_pitch_history_init(&ph);
-			enum ts_status pst = ts_dyn_modes(&pv->suspension, dyn.modes, &e);
-			if (!pst)
-				pst = ts_pitch_history_from_run(t, pitch_group, &so.phys, &res, &ph, &e);
-			if (!pst)
-				pst = ts_pitch_respond(&pv->suspension, so.phys.gravity_mps2, &ph, NULL,
-						       0, &dyn.pitch, NULL, &e);
-			ts_pitch_history_release(&ph);
-			if (pst) {
-				rc = cli_fail(&e);
-				goto done;
-			}
-			dyn.vehicle = pv->id;
-			dyn.susp = &pv->suspension;
-			dyn.nmodes = 2;
-		}
-		dyn.nstretch = ts_dyn_stretches(res.trace, res.ntrace, dyn.wl, names, dyn.nwl + 1,
-						dyn.modes, dyn.nmodes, 0.1, dyn.stretch, MAX_STRETCHES);
-	}
-	struct ts_run_dynamics view = {dyn.vehicle, dyn.susp, dyn.susp ? &dyn.pitch : NULL,
-				       dyn.nmodes, dyn.modes, dyn.nstretch, dyn.stretch};
-	ts_report_run_json(&sum, rt, t, &so, &res, dyn.on ? &view : NULL);
-	if (so.record)
+	const struct ts_run_dynamics *view = a.dynamics ? &dyn.view : NULL;
+	ts_report_run_json(&sum, rt, t, &a.so, &res, view);
+	if (a.so.record)
 		ts_report_course_csv(&course, &res);
-	struct ts_plot_band bands[MAX_STRETCHES];
-	size_t nbands = 0;
-	for (size_t k = 0; k < dyn.nstretch; k++) {
-		bands[nbands].from_m = dyn.stretch[k].from_m;
-		bands[nbands].to_m = dyn.stretch[k].to_m;
-		bands[nbands++].label = dyn.stretch[k].target;
-	}
-	/* the set of --out, swapped in whole; then the files named alone */
-	char path[4096];
-	if (od && (ts_outdir_path(od, "summary.json", path, sizeof path, &e) ||
-		   cli_write(&sum, path, &e) ||
-		   ts_outdir_path(od, "course.csv", path, sizeof path, &e) ||
-		   cli_write(&course, path, &e))) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	for (int i = 0; od && i < nplots; i++) {
-		if (!cli_in_set(outdir, plots[i]))
-			continue;
-		if (ts_outdir_path(od, plots[i], path, sizeof path, &e) ||
-		    ts_plot_profile_bands(path, rt, t, &res, bands, nbands, NULL, cli_tmps(), &e)) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	if (od) {
-		enum ts_status st = ts_outdir_commit(od, &e);
-		od = NULL;
-		if (st) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	if (csv && cli_write(&course, csv, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	for (int i = 0; i < nplots; i++) {
-		if (cli_in_set(outdir, plots[i]))
-			continue;
-		if (ts_plot_profile_bands(plots[i], rt, t, &res, bands, nbands, NULL, cli_tmps(), &e)) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	if (c.json) {
+	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn);
+	if (!rc && a.c.json) {
 		rc = cli_stdout(&sum);
-	} else {
-		ts_report_run_text(&text, rt, t, &so, &res, dyn.on ? &view : NULL);
+	} else if (!rc) {
+		ts_report_run_text(&text, rt, t, &a.so, &res, view);
 		rc = cli_stdout(&text);
 	}
 done:
 	ts_outdir_abort(od);
-	if (nplots)
+	if (a.nplots)
 		ts_plot_cleanup();
 	ts_buf_release(&sum);
 	ts_buf_release(&course);

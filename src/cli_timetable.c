@@ -1,9 +1,7 @@
 /* cli_timetable.c - `trainsim timetable`: every section of a timetable
  * against the technical minimum running time, and with --eco the driving
  * that keeps the schedule with the least energy; the time-distance graph. */
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -41,7 +39,17 @@ static const char usage[] =
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
        OPT_MIN_START_ACCEL };
 
-int cmd_timetable(int argc, char **argv)
+struct args {
+	struct cli_common c;
+	struct ts_tt_check_opts co;
+	const char *file, *csv, *outdir;
+	const char *plots[CLI_MAX_PLOTS];
+	int nplots;
+};
+
+/* The command line into *@a: 0 (a->c.help: the help was printed) or
+ * EXIT_USAGE after a usage error, printed. */
+static int parse(int argc, char **argv, struct args *a)
 {
 	static const struct option opts[] = {
 		CLI_COMMON_OPTIONS,
@@ -53,49 +61,47 @@ int cmd_timetable(int argc, char **argv)
 		{"min-start-acceleration", required_argument, NULL, OPT_MIN_START_ACCEL},
 		{"plot", required_argument, NULL, OPT_PLOT},
 		{NULL, 0, NULL, 0}};
-	struct cli_common c;
-	cli_common_init(&c, "timetable");
-	const char *plots[CLI_MAX_PLOTS];
-	int nplots = 0;
-	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
-	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
-	const char *csv = NULL, *outdir = NULL;
-	int eco = 0, opt;
+	struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
+	memset(a, 0, sizeof *a);
+	cli_common_init(&a->c, "timetable");
+	a->co = co;
+	struct ts_sim_opts *so = &a->co.sim;
+	int opt;
 	optind = 1;
-	while ((opt = cli_next_option(&c, argc, argv, opts)) != -1) {
+	while ((opt = cli_next_option(&a->c, argc, argv, opts)) != -1) {
 		if (opt == CLI_OPT_ERROR)
 			return EXIT_USAGE;
 		switch (opt) {
 		case OPT_ECO:
-			eco = 1;
+			a->co.eco = 1;
 			break;
 		case OPT_CSV:
-			csv = optarg;
+			a->csv = optarg;
 			break;
 		case OPT_OUT:
-			outdir = optarg;
+			a->outdir = optarg;
 			break;
 		case OPT_MIN_START_ACCEL:
-			if (cli_min_start_accel("timetable", optarg, &so.min_start_accel_mps2))
+			if (cli_min_start_accel("timetable", optarg, &so->min_start_accel_mps2))
 				return EXIT_USAGE;
 			break;
 		case OPT_MASS_MODEL:
-			if (cli_mass_model("timetable", optarg, &so))
+			if (cli_mass_model("timetable", optarg, so))
 				return EXIT_USAGE;
 			break;
 		case OPT_RTOL:
-			if (cli_rtol("timetable", optarg, &so))
+			if (cli_rtol("timetable", optarg, so))
 				return EXIT_USAGE;
 			break;
 		case OPT_PLOT:
-			if (cli_add_plot("timetable", plots, &nplots, optarg))
+			if (cli_add_plot("timetable", a->plots, &a->nplots, optarg))
 				return EXIT_USAGE;
 			break;
 		default:
 			return EXIT_USAGE;
 		}
 	}
-	if (c.help) {
+	if (a->c.help) {
 		fputs(usage, stdout);
 		return 0;
 	}
@@ -103,11 +109,57 @@ int cmd_timetable(int argc, char **argv)
 		return cli_usage("timetable", "missing the timetable FILE");
 	if (optind + 1 < argc)
 		return cli_usage("timetable", "unexpected argument '%s'", argv[optind + 1]);
-	if (c.train_spec)
+	if (a->c.train_spec)
 		return cli_usage("timetable", "the train comes from the timetable file, not --train");
-	const char *file = argv[optind];
-	so.phys = c.phys;
+	a->file = argv[optind];
+	so->phys = a->c.phys;
+	/* the driven course for the files; for pictures with --eco also the
+	 * minimum-time one */
+	a->co.record = a->csv || a->outdir || a->nplots;
+	a->co.record_fastest = a->nplots && a->co.eco;
+	return 0;
+}
 
+/* the time-distance graph: without --eco the driven run is the
+ * minimum-time run */
+struct graph {
+	const struct ts_timetable *tt;
+	const struct ts_route *rt;
+	const struct ts_train *t;
+	const struct ts_tt_check *chk;
+};
+
+static enum ts_status draw_graph(const char *path, const void *arg, struct ts_err *e)
+{
+	const struct graph *g = arg;
+	const struct ts_tt_check *c = g->chk;
+	return ts_plot_timetable(path, g->tt, g->rt, g->t, c->eco ? &c->fastest : &c->driven,
+				 c->eco ? &c->driven : NULL, NULL, cli_tmps(), e);
+}
+
+/* The files of a check: course.csv and summary.json in the set of --out,
+ * --csv, and the pictures */
+static int write_files(const struct args *a, struct ts_outdir **od, const struct ts_buf *course,
+		       const struct ts_buf *js, const struct graph *g)
+{
+	struct cli_output outs[CLI_MAX_OUTPUTS];
+	size_t n = 0;
+	if (*od) {
+		outs[n++] = (struct cli_output){"course.csv", 1, course};
+		outs[n++] = (struct cli_output){"summary.json", 1, js};
+	}
+	if (a->csv)
+		outs[n++] = (struct cli_output){a->csv, 0, course};
+	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
+	return cli_write_outputs(od, outs, n, draw_graph, g);
+}
+
+int cmd_timetable(int argc, char **argv)
+{
+	struct args a;
+	int rc = parse(argc, argv, &a);
+	if (rc || a.c.help)
+		return rc;
 	struct ts_err e;
 	ts_err_init(&e);
 	struct ts_timetable *tt = NULL;
@@ -119,80 +171,30 @@ int cmd_timetable(int argc, char **argv)
 	memset(&chk, 0, sizeof chk);
 	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
-	int rc = 0;
-	if (ts_timetable_load(file, &tt, &e) || ts_route_load(tt->route, &rt, &e) ||
-	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&c, &e)) ||
-	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) || ts_sim_new(rt, t, &so, &sim, &e)) {
+	if (ts_timetable_load(a.file, &tt, &e) || ts_route_load(tt->route, &rt, &e) ||
+	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
+	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) ||
+	    ts_sim_new(rt, t, &a.co.sim, &sim, &e) ||
+	    /* --out waits here for another run writing DIR, and stages the set */
+	    (a.outdir && ts_outdir_begin(a.outdir, cli_tmps(), &od, &e)) ||
+	    ts_timetable_check(sim, tt, rt, t, &a.co, &chk, &e)) {
 		if (!e.status)
 			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
 		rc = cli_fail(&e);
 		goto done;
 	}
-	/* --out waits here for another run writing DIR, and stages the set */
-	if (outdir && ts_outdir_begin(outdir, cli_tmps(), &od, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
-	co.sim = so;
-	co.opt = oo;
-	co.eco = eco;
-	co.record = csv || outdir || nplots;
-	co.record_fastest = nplots && eco;
-	if (ts_timetable_check(sim, tt, rt, t, &co, &chk, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	if (co.record)
+	if (a.co.record)
 		ts_report_course_csv(&course, &chk.driven);
 	ts_report_timetable_json(&js, tt, rt, t, &chk);
-	if (!c.json)
+	if (!a.c.json)
 		ts_report_timetable_text(&out, tt, rt, t, &chk);
-	/* the set of --out, swapped in whole; then the files named alone;
-	 * without --eco the driven run is the minimum-time run */
-	const struct ts_sim_result *fastest = eco ? &chk.fastest : &chk.driven,
-				   *driven = eco ? &chk.driven : NULL;
-	char path[4096];
-	if (od && (ts_outdir_path(od, "course.csv", path, sizeof path, &e) ||
-		   cli_write(&course, path, &e) ||
-		   ts_outdir_path(od, "summary.json", path, sizeof path, &e) ||
-		   cli_write(&js, path, &e))) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	for (int i = 0; od && i < nplots; i++) {
-		if (!cli_in_set(outdir, plots[i]))
-			continue;
-		if (ts_outdir_path(od, plots[i], path, sizeof path, &e) ||
-		    ts_plot_timetable(path, tt, rt, t, fastest, driven, NULL, cli_tmps(), &e)) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	if (od) {
-		enum ts_status st = ts_outdir_commit(od, &e);
-		od = NULL;
-		if (st) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	if (csv && cli_write(&course, csv, &e)) {
-		rc = cli_fail(&e);
-		goto done;
-	}
-	for (int i = 0; i < nplots; i++) {
-		if (cli_in_set(outdir, plots[i]))
-			continue;
-		if (ts_plot_timetable(plots[i], tt, rt, t, fastest, driven, NULL, cli_tmps(), &e)) {
-			rc = cli_fail(&e);
-			goto done;
-		}
-	}
-	rc = cli_stdout(c.json ? &js : &out);
+	struct graph g = {tt, rt, t, &chk};
+	rc = write_files(&a, &od, &course, &js, &g);
+	if (!rc)
+		rc = cli_stdout(a.c.json ? &js : &out);
 done:
 	ts_outdir_abort(od);
-	if (nplots)
+	if (a.nplots)
 		ts_plot_cleanup();
 	ts_buf_release(&out);
 	ts_buf_release(&js);
