@@ -589,145 +589,31 @@ static int parse_list(const char *cmd, const char *opt, const char *arg, enum ts
 	return 0;
 }
 
-/* The letter of a binding limit in a text table (its legend names it). */
-static char bind_letter(enum ts_bind b)
-{
-	static const char letters[] = "PAMCSR";
-	return (unsigned)b < sizeof letters - 1 ? letters[b] : '?';
-}
+/* the picture of a load table (@lt) or of a gradient table (@gt) */
+struct table {
+	const struct ts_maxload_table *lt;
+	const struct ts_maxgrade_table *gt;
+};
 
-#define NO_LOAD "locomotives alone"
-
-static void place_text(char *buf, size_t n, double radius_m)
+static enum ts_status draw_table(const char *path, const void *arg, struct ts_err *e)
 {
-	if (isinf(radius_m))
-		snprintf(buf, n, "straight track");
-	else
-		snprintf(buf, n, "a curve of radius %.0f m", radius_m);
-}
-
-static void maxload_table_text(struct ts_buf *b, const struct ts_maxload_table *t)
-{
-	char place[64];
-	place_text(place, sizeof place, t->radius_m);
-	ts_buf_printf(b, "load table         %s behind %s on %s\n", t->wagon, t->locos, place);
-	ts_buf_printf(b, "each cell          max trailing mass in t, whole wagons of %.1f t, the "
-			 "binding limit\n", t->wagon_gross_kg / 1000);
-	if (t->start)
-		ts_buf_printf(b, "starting           every cell also started from rest on its "
-				 "gradient\n");
-	ts_buf_printf(b, "permille");
-	for (size_t j = 0; j < t->nspeeds; j++) {
-		char h[32];
-		snprintf(h, sizeof h, "%g km/h", t->speeds_mps[j] * 3.6);
-		ts_buf_printf(b, "%15s", h);
-	}
-	ts_buf_printf(b, "\n");
-	int used[8] = {0}, none = 0;
-	for (size_t i = 0; i < t->ngradients; i++) {
-		ts_buf_printf(b, "%8g", t->gradients_permille[i]);
-		int pad = 0; /* after a "-": the rest of its column, unless the line ends */
-		for (size_t j = 0; j < t->nspeeds; j++) {
-			const struct ts_maxload_cell *c = &t->cells[i * t->nspeeds + j];
-			ts_buf_printf(b, "%*s", pad, "");
-			if (!c->hauls) {
-				ts_buf_printf(b, "%8s", "-");
-				pad = 7;
-				none |= c->res.limited_by == TS_BIND_START ? 2 : 1;
-				continue;
-			}
-			pad = 0;
-			ts_buf_printf(b, " %7.1f %4ld %c", c->res.mass_kg / 1000, c->res.wagons,
-				      bind_letter(c->res.limited_by));
-			used[(unsigned)c->res.limited_by < 8 ? c->res.limited_by : 7] = 1;
-		}
-		ts_buf_printf(b, "\n");
-	}
-	ts_buf_printf(b, "limits            ");
-	const char *sep = " ";
-	for (int k = 0; k < 8; k++)
-		if (used[k]) {
-			ts_buf_printf(b, "%s%c %s", sep, bind_letter((enum ts_bind)k),
-				      ts_bind_name((enum ts_bind)k));
-			sep = ", ";
-		}
-	if (none)
-		ts_buf_printf(b, "%s- the locomotives alone cannot %s", sep,
-			      none == 1 ? "hold the speed" : none == 2 ? "start from rest"
-							: "hold the speed or start from rest");
-	ts_buf_printf(b, "\n");
-}
-
-static void maxload_table_json(struct ts_buf *b, const struct ts_maxload_table *t,
-			       const struct ts_train *files)
-{
-	struct ts_json j;
-	ts_json_init(&j, b);
-	ts_json_open(&j, NULL, '{');
-	ts_json_str(&j, "locomotives", t->locos);
-	ts_json_str(&j, "wagon", t->wagon);
-	ts_json_num(&j, "wagon_gross_mass_t", t->wagon_gross_kg / 1000);
-	ts_json_num(&j, "radius_m", isinf(t->radius_m) ? 0 : t->radius_m);
-	ts_json_bool(&j, "start", t->start);
-	ts_json_int(&j, "evaluations", t->evaluations);
-	ts_json_open(&j, "table", '[');
-	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
-		const struct ts_maxload_cell *c = &t->cells[k];
-		ts_json_open(&j, NULL, '{');
-		ts_json_num(&j, "gradient_permille", c->gradient_permille);
-		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
-		ts_json_num(&j, "max_trailing_mass_t", c->hauls ? c->res.mass_kg / 1000 : NAN);
-		if (c->hauls)
-			ts_json_int(&j, "max_wagons", c->res.wagons);
-		else
-			ts_json_num(&j, "max_wagons", NAN);
-		ts_json_str(&j, "limited_by", c->hauls ? ts_bind_name(c->res.limited_by) : NO_LOAD);
-		ts_json_str(&j, "where", c->res.where);
-		ts_json_num(&j, "effort_available_kn", c->res.effort_N / 1000);
-		ts_json_num(&j, "resistance_kn", c->res.resistance_N / 1000);
-		if (t->start) {
-			ts_json_num(&j, "min_start_acceleration_mps2", c->res.start_accel_mps2);
-			ts_json_num(&j, "start_effort_kn", c->res.start_effort_N / 1000);
-			ts_json_num(&j, "start_resistance_kn", c->res.start_resistance_N / 1000);
-			ts_json_num(&j, "start_acceleration_kn", c->res.start_accel_N / 1000);
-		}
-		ts_json_close(&j, '}');
-	}
-	ts_json_close(&j, ']');
-	if (files)
-		ts_report_vehicle_files(&j, files);
-	ts_json_close(&j, '}');
-}
-
-static void maxload_table_csv(struct ts_buf *b, const struct ts_maxload_table *t)
-{
-	ts_buf_printf(b, "gradient_permille,speed_kmh,max_trailing_mass_t,max_wagons,limited_by,"
-			 "effort_available_kn,resistance_kn\n");
-	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
-		const struct ts_maxload_cell *c = &t->cells[k];
-		ts_buf_printf(b, "%.10g,%.10g,", c->gradient_permille, c->speed_mps * 3.6);
-		if (c->hauls)
-			ts_buf_printf(b, "%.4f,%ld,%s,", c->res.mass_kg / 1000, c->res.wagons,
-				      ts_bind_name(c->res.limited_by));
-		else
-			ts_buf_printf(b, ",," NO_LOAD ",");
-		ts_buf_printf(b, "%.4f,%.4f\n", c->res.effort_N / 1000, c->res.resistance_N / 1000);
-	}
+	const struct table *tb = arg;
+	return tb->lt ? ts_plot_maxload_table(path, tb->lt, NULL, cli_tmps(), e)
+		      : ts_plot_maxgrade_table(path, tb->gt, NULL, cli_tmps(), e);
 }
 
 /* The files a table asks for (CSV, pictures), then the table on stdout. */
 static int write_table(const struct args *a, const struct ts_buf *csv, const struct ts_buf *out,
 		       const struct ts_maxload_table *lt, const struct ts_maxgrade_table *gt)
 {
-	struct ts_err e;
-	ts_err_init(&e);
-	int rc = 0;
-	if (a->csv && cli_write(csv, a->csv, &e))
-		rc = cli_fail(&e);
-	for (int i = 0; !rc && i < a->nplots; i++)
-		if (lt ? ts_plot_maxload_table(a->plots[i], lt, NULL, cli_tmps(), &e)
-		       : ts_plot_maxgrade_table(a->plots[i], gt, NULL, cli_tmps(), &e))
-			rc = cli_fail(&e);
+	struct cli_output outs[CLI_MAX_OUTPUTS];
+	size_t n = 0;
+	if (a->csv)
+		outs[n++] = (struct cli_output){a->csv, 0, csv};
+	cli_add_plot_outputs(outs, &n, NULL, a->plots, a->nplots);
+	struct ts_outdir *od = NULL;
+	struct table tb = {lt, gt};
+	int rc = cli_write_outputs(&od, outs, n, draw_table, &tb);
 	if (a->nplots)
 		ts_plot_cleanup();
 	return rc ? rc : cli_stdout(out);
@@ -768,7 +654,7 @@ static int maxload_table(const struct args *a)
 	} else {
 		struct ts_buf csv = TS_BUF_INIT, out = TS_BUF_INIT;
 		if (a->csv)
-			maxload_table_csv(&csv, &t);
+			ts_report_maxload_table_csv(&csv, &t);
 		if (a->c.json) {
 			/* the files of the locomotives and the wagon: one of each */
 			char spec[700];
@@ -777,10 +663,10 @@ static int maxload_table(const struct args *a)
 			struct ts_err sub;
 			ts_err_init(&sub);
 			ts_train_build(stock, spec, &one, &sub);
-			maxload_table_json(&out, &t, one);
+			ts_report_maxload_table_json(&out, &t, one);
 			ts_train_free(one);
 		} else
-			maxload_table_text(&out, &t);
+			ts_report_maxload_table_text(&out, &t);
 		rc = write_table(a, &csv, &out, &t, NULL);
 		ts_buf_release(&csv);
 		ts_buf_release(&out);
@@ -788,65 +674,6 @@ static int maxload_table(const struct args *a)
 	ts_opt_maxload_table_release(&t);
 	ts_stock_free(stock);
 	return rc;
-}
-
-static void maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_table *t)
-{
-	char place[64];
-	place_text(place, sizeof place, t->radius_m);
-	ts_buf_printf(b, "steepest gradient  %s (%.1f t) on %s\n", t->train, t->mass_kg / 1000, place);
-	ts_buf_printf(b, "     km/h     permille  limited by\n");
-	for (size_t j = 0; j < t->nspeeds; j++) {
-		const struct ts_maxgrade_cell *c = &t->cells[j];
-		if (c->found)
-			ts_buf_printf(b, "%9g %12.3f  %s\n", c->speed_mps * 3.6, c->res.gradient_permille,
-				      ts_bind_name(c->res.limited_by));
-		else
-			ts_buf_printf(b, "%9g %12s  %s\n", c->speed_mps * 3.6, "-", c->res.where);
-	}
-}
-
-static void maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_table *t,
-				const struct ts_train *files)
-{
-	struct ts_json j;
-	ts_json_init(&j, b);
-	ts_json_open(&j, NULL, '{');
-	ts_json_str(&j, "train", t->train);
-	ts_json_num(&j, "mass_t", t->mass_kg / 1000);
-	ts_json_num(&j, "radius_m", isinf(t->radius_m) ? 0 : t->radius_m);
-	ts_json_int(&j, "evaluations", t->evaluations);
-	ts_json_open(&j, "table", '[');
-	for (size_t k = 0; k < t->nspeeds; k++) {
-		const struct ts_maxgrade_cell *c = &t->cells[k];
-		ts_json_open(&j, NULL, '{');
-		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
-		ts_json_num(&j, "max_gradient_permille", c->found ? c->res.gradient_permille : NAN);
-		ts_json_str(&j, "limited_by", c->found ? ts_bind_name(c->res.limited_by) : "none");
-		ts_json_str(&j, "where", c->res.where);
-		ts_json_num(&j, "effort_available_kn", c->found ? c->res.effort_N / 1000 : NAN);
-		ts_json_num(&j, "resistance_kn", c->found ? c->res.resistance_N / 1000 : NAN);
-		ts_json_close(&j, '}');
-	}
-	ts_json_close(&j, ']');
-	if (files)
-		ts_report_vehicle_files(&j, files);
-	ts_json_close(&j, '}');
-}
-
-static void maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_table *t)
-{
-	ts_buf_printf(b, "speed_kmh,max_gradient_permille,limited_by,effort_available_kn,"
-			 "resistance_kn\n");
-	for (size_t k = 0; k < t->nspeeds; k++) {
-		const struct ts_maxgrade_cell *c = &t->cells[k];
-		if (c->found)
-			ts_buf_printf(b, "%.10g,%.6f,%s,%.4f,%.4f\n", c->speed_mps * 3.6,
-				      c->res.gradient_permille, ts_bind_name(c->res.limited_by),
-				      c->res.effort_N / 1000, c->res.resistance_N / 1000);
-		else
-			ts_buf_printf(b, "%.10g,,none,,\n", c->speed_mps * 3.6);
-	}
 }
 
 static int maxgrade_table(const struct args *a)
@@ -876,11 +703,11 @@ static int maxgrade_table(const struct args *a)
 	} else {
 		struct ts_buf csv = TS_BUF_INIT, out = TS_BUF_INIT;
 		if (a->csv)
-			maxgrade_table_csv(&csv, &t);
+			ts_report_maxgrade_table_csv(&csv, &t);
 		if (a->c.json)
-			maxgrade_table_json(&out, &t, train);
+			ts_report_maxgrade_table_json(&out, &t, train);
 		else
-			maxgrade_table_text(&out, &t);
+			ts_report_maxgrade_table_text(&out, &t);
 		rc = write_table(a, &csv, &out, NULL, &t);
 		ts_buf_release(&csv);
 		ts_buf_release(&out);

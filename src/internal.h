@@ -180,6 +180,10 @@ static inline int ts_kn_digits(double a_N, double b_N)
 
 /* --- the reports (report_*.c) --- */
 
+/* limited_by of a load-table cell where the locomotives alone cannot hold
+ * the speed or start (JSON and CSV) */
+#define TS_REPORT_NO_LOAD "locomotives alone"
+
 /** Load transfer at the start (`--load-transfer`): for vehicle @v under
  * @o, the adhesion coefficient *@mu at rest and the factor *@factor that
  * its most unloaded wheelset puts on mu Q (ts_pitch_adhesion_factor).

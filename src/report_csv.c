@@ -1,7 +1,10 @@
 /* report_csv.c - the CSV tables trainsim writes: the driving course of a
  * run (`run --csv`, `timetable --csv`, course.csv of an --out set). Every
  * column's unit is in its name. */
+#include <math.h>
+
 #include "trainsim/report.h"
+#include "internal.h"
 
 void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
 {
@@ -14,5 +17,36 @@ void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
 			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
 			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
 			      w->energy_J / 3.6e6);
+	}
+}
+
+void ts_report_maxload_table_csv(struct ts_buf *b, const struct ts_maxload_table *t)
+{
+	ts_buf_printf(b, "gradient_permille,speed_kmh,max_trailing_mass_t,max_wagons,limited_by,"
+			 "effort_available_kn,resistance_kn\n");
+	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
+		const struct ts_maxload_cell *c = &t->cells[k];
+		ts_buf_printf(b, "%.10g,%.10g,", c->gradient_permille, c->speed_mps * 3.6);
+		if (c->hauls)
+			ts_buf_printf(b, "%.4f,%ld,%s,", c->res.mass_kg / 1000, c->res.wagons,
+				      ts_bind_name(c->res.limited_by));
+		else
+			ts_buf_printf(b, ",," TS_REPORT_NO_LOAD ",");
+		ts_buf_printf(b, "%.4f,%.4f\n", c->res.effort_N / 1000, c->res.resistance_N / 1000);
+	}
+}
+
+void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_table *t)
+{
+	ts_buf_printf(b, "speed_kmh,max_gradient_permille,limited_by,effort_available_kn,"
+			 "resistance_kn\n");
+	for (size_t k = 0; k < t->nspeeds; k++) {
+		const struct ts_maxgrade_cell *c = &t->cells[k];
+		if (c->found)
+			ts_buf_printf(b, "%.10g,%.6f,%s,%.4f,%.4f\n", c->speed_mps * 3.6,
+				      c->res.gradient_permille, ts_bind_name(c->res.limited_by),
+				      c->res.effort_N / 1000, c->res.resistance_N / 1000);
+		else
+			ts_buf_printf(b, "%.10g,,none,,\n", c->speed_mps * 3.6);
 	}
 }

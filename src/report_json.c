@@ -310,3 +310,75 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_close(&j, ']');
 	ts_json_close(&j, '}');
 }
+
+/* ---- the load and gradient tables ---- */
+
+void ts_report_maxload_table_json(struct ts_buf *b, const struct ts_maxload_table *t,
+				  const struct ts_train *files)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "locomotives", t->locos);
+	ts_json_str(&j, "wagon", t->wagon);
+	ts_json_num(&j, "wagon_gross_mass_t", t->wagon_gross_kg / 1000);
+	ts_json_num(&j, "radius_m", isinf(t->radius_m) ? 0 : t->radius_m);
+	ts_json_bool(&j, "start", t->start);
+	ts_json_int(&j, "evaluations", t->evaluations);
+	ts_json_open(&j, "table", '[');
+	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
+		const struct ts_maxload_cell *c = &t->cells[k];
+		ts_json_open(&j, NULL, '{');
+		ts_json_num(&j, "gradient_permille", c->gradient_permille);
+		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
+		ts_json_num(&j, "max_trailing_mass_t", c->hauls ? c->res.mass_kg / 1000 : NAN);
+		if (c->hauls)
+			ts_json_int(&j, "max_wagons", c->res.wagons);
+		else
+			ts_json_num(&j, "max_wagons", NAN);
+		ts_json_str(&j, "limited_by",
+			    c->hauls ? ts_bind_name(c->res.limited_by) : TS_REPORT_NO_LOAD);
+		ts_json_str(&j, "where", c->res.where);
+		ts_json_num(&j, "effort_available_kn", c->res.effort_N / 1000);
+		ts_json_num(&j, "resistance_kn", c->res.resistance_N / 1000);
+		if (t->start) {
+			ts_json_num(&j, "min_start_acceleration_mps2", c->res.start_accel_mps2);
+			ts_json_num(&j, "start_effort_kn", c->res.start_effort_N / 1000);
+			ts_json_num(&j, "start_resistance_kn", c->res.start_resistance_N / 1000);
+			ts_json_num(&j, "start_acceleration_kn", c->res.start_accel_N / 1000);
+		}
+		ts_json_close(&j, '}');
+	}
+	ts_json_close(&j, ']');
+	if (files)
+		ts_report_vehicle_files(&j, files);
+	ts_json_close(&j, '}');
+}
+
+void ts_report_maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_table *t,
+				   const struct ts_train *files)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "train", t->train);
+	ts_json_num(&j, "mass_t", t->mass_kg / 1000);
+	ts_json_num(&j, "radius_m", isinf(t->radius_m) ? 0 : t->radius_m);
+	ts_json_int(&j, "evaluations", t->evaluations);
+	ts_json_open(&j, "table", '[');
+	for (size_t k = 0; k < t->nspeeds; k++) {
+		const struct ts_maxgrade_cell *c = &t->cells[k];
+		ts_json_open(&j, NULL, '{');
+		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
+		ts_json_num(&j, "max_gradient_permille", c->found ? c->res.gradient_permille : NAN);
+		ts_json_str(&j, "limited_by", c->found ? ts_bind_name(c->res.limited_by) : "none");
+		ts_json_str(&j, "where", c->res.where);
+		ts_json_num(&j, "effort_available_kn", c->found ? c->res.effort_N / 1000 : NAN);
+		ts_json_num(&j, "resistance_kn", c->found ? c->res.resistance_N / 1000 : NAN);
+		ts_json_close(&j, '}');
+	}
+	ts_json_close(&j, ']');
+	if (files)
+		ts_report_vehicle_files(&j, files);
+	ts_json_close(&j, '}');
+}

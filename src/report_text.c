@@ -240,3 +240,88 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      pct(p2, sizeof p2, 7, E_min - E_eco, E_min));
 	text_tt_stops(b, tt, c);
 }
+
+/* ---- the load and gradient tables ---- */
+
+/* The letter of a binding limit in a text table (its legend names it). */
+static char bind_letter(enum ts_bind b)
+{
+	static const char letters[] = "PAMCSR";
+	return (unsigned)b < sizeof letters - 1 ? letters[b] : '?';
+}
+
+static void place_text(char *buf, size_t n, double radius_m)
+{
+	if (isinf(radius_m))
+		snprintf(buf, n, "straight track");
+	else
+		snprintf(buf, n, "a curve of radius %.0f m", radius_m);
+}
+
+void ts_report_maxload_table_text(struct ts_buf *b, const struct ts_maxload_table *t)
+{
+	char place[64];
+	place_text(place, sizeof place, t->radius_m);
+	ts_buf_printf(b, "load table         %s behind %s on %s\n", t->wagon, t->locos, place);
+	ts_buf_printf(b, "each cell          max trailing mass in t, whole wagons of %.1f t, the "
+			 "binding limit\n", t->wagon_gross_kg / 1000);
+	if (t->start)
+		ts_buf_printf(b, "starting           every cell also started from rest on its "
+				 "gradient\n");
+	ts_buf_printf(b, "permille");
+	for (size_t j = 0; j < t->nspeeds; j++) {
+		char h[32];
+		snprintf(h, sizeof h, "%g km/h", t->speeds_mps[j] * 3.6);
+		ts_buf_printf(b, "%15s", h);
+	}
+	ts_buf_printf(b, "\n");
+	int used[8] = {0}, none = 0;
+	for (size_t i = 0; i < t->ngradients; i++) {
+		ts_buf_printf(b, "%8g", t->gradients_permille[i]);
+		int pad = 0; /* after a "-": the rest of its column, unless the line ends */
+		for (size_t j = 0; j < t->nspeeds; j++) {
+			const struct ts_maxload_cell *c = &t->cells[i * t->nspeeds + j];
+			ts_buf_printf(b, "%*s", pad, "");
+			if (!c->hauls) {
+				ts_buf_printf(b, "%8s", "-");
+				pad = 7;
+				none |= c->res.limited_by == TS_BIND_START ? 2 : 1;
+				continue;
+			}
+			pad = 0;
+			ts_buf_printf(b, " %7.1f %4ld %c", c->res.mass_kg / 1000, c->res.wagons,
+				      bind_letter(c->res.limited_by));
+			used[(unsigned)c->res.limited_by < 8 ? c->res.limited_by : 7] = 1;
+		}
+		ts_buf_printf(b, "\n");
+	}
+	ts_buf_printf(b, "limits            ");
+	const char *sep = " ";
+	for (int k = 0; k < 8; k++)
+		if (used[k]) {
+			ts_buf_printf(b, "%s%c %s", sep, bind_letter((enum ts_bind)k),
+				      ts_bind_name((enum ts_bind)k));
+			sep = ", ";
+		}
+	if (none)
+		ts_buf_printf(b, "%s- the locomotives alone cannot %s", sep,
+			      none == 1 ? "hold the speed" : none == 2 ? "start from rest"
+							: "hold the speed or start from rest");
+	ts_buf_printf(b, "\n");
+}
+
+void ts_report_maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_table *t)
+{
+	char place[64];
+	place_text(place, sizeof place, t->radius_m);
+	ts_buf_printf(b, "steepest gradient  %s (%.1f t) on %s\n", t->train, t->mass_kg / 1000, place);
+	ts_buf_printf(b, "     km/h     permille  limited by\n");
+	for (size_t j = 0; j < t->nspeeds; j++) {
+		const struct ts_maxgrade_cell *c = &t->cells[j];
+		if (c->found)
+			ts_buf_printf(b, "%9g %12.3f  %s\n", c->speed_mps * 3.6, c->res.gradient_permille,
+				      ts_bind_name(c->res.limited_by));
+		else
+			ts_buf_printf(b, "%9g %12s  %s\n", c->speed_mps * 3.6, "-", c->res.where);
+	}
+}

@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "trainsim/opt.h"
 #include "trainsim/output.h"
 #include "trainsim/pitch.h"
 #include "trainsim/sim.h"
@@ -81,6 +82,31 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
+
+/* ---- the load and gradient tables (`maxload --gradients --speeds`,
+ * `maxgrade --speeds`) ---- */
+
+/** The JSON object of a load table @t: its train, wagon, place and every
+ * cell (a cell whose locomotives cannot haul: null mass and wagons,
+ * limited_by "locomotives alone"), then the "vehicle_files" of @files
+ * when not NULL (a train of the locomotives and one wagon). */
+void ts_report_maxload_table_json(struct ts_buf *b, const struct ts_maxload_table *t,
+				  const struct ts_train *files);
+/** A load table as CSV, one row per cell (gradient, then speed). */
+void ts_report_maxload_table_csv(struct ts_buf *b, const struct ts_maxload_table *t);
+/** A load table as text: one row per gradient, one column per speed, each
+ * cell mass, whole wagons and the letter of its limit, then the legend. */
+void ts_report_maxload_table_text(struct ts_buf *b, const struct ts_maxload_table *t);
+
+/** The JSON object of a gradient table @t (a speed without an answer:
+ * null gradient and forces, limited_by "none"), with the "vehicle_files"
+ * of @files when not NULL. */
+void ts_report_maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_table *t,
+				   const struct ts_train *files);
+/** A gradient table as CSV, one row per speed. */
+void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_table *t);
+/** A gradient table as text, one row per speed. */
+void ts_report_maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_table *t);
 
 /* ---- text (report_text.c) ---- */
 
