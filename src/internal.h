@@ -192,4 +192,15 @@ static inline int ts_kn_digits(double a_N, double b_N)
 int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
 			     double *factor);
 
+/* --load-transfer at one speed: one traction unit of a group under its own
+ * available effort, quasi-static (pitch.h) */
+struct ts_report_unit {
+	const struct ts_vehicle *v;
+	double factor, effort_N, q_front_N, q_rear_N, mu_needed;
+};
+/** Load transfer of the traction unit of group @g of @t at @speed under @o
+ * into *@u (report_json.c). */
+void ts_report_unit_transfer(const struct ts_train *t, size_t g, const struct ts_phys_opts *o,
+			     double speed, struct ts_report_unit *u);
+
 #endif

@@ -50,3 +50,42 @@ void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_tab
 			ts_buf_printf(b, "%.10g,,none,,\n", c->speed_mps * 3.6);
 	}
 }
+
+/* ---- the effort table (`forces --table`) ---- */
+
+/* ",%.4f" of @force_N in kN, or an empty field where the limit is unlimited */
+static void csv_kn(struct ts_buf *b, double force_N)
+{
+	if (isfinite(force_N))
+		ts_buf_printf(b, ",%.4f", force_N / 1000);
+	else
+		ts_buf_printf(b, ",");
+}
+
+void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const struct ts_phys_opts *o,
+			  double from, double to, double step, const double *grads, int ng)
+{
+	/* the columns of --json; an unlimited limit is an empty field */
+	ts_buf_printf(b, "speed_kmh,effort_tractive_kn,effort_power_kn,effort_motor_kn,"
+			 "effort_adhesion_kn,effort_available_kn");
+	for (int i = 0; i < ng; i++)
+		ts_buf_printf(b, ",resistance_%g_permille_kn", grads[i]);
+	ts_buf_printf(b, "\n");
+	long n = lround((to - from) / step);
+	for (long k = 0; k <= n; k++) {
+		double v = from + (double)k * step;
+		struct ts_forces f;
+		ts_phys_forces(t, o, v, 0, INFINITY, &f);
+		ts_buf_printf(b, "%.3f", v * 3.6);
+		csv_kn(b, f.effort.tractive_N);
+		csv_kn(b, f.effort.power_N);
+		csv_kn(b, f.effort.motor_N);
+		csv_kn(b, f.effort.adhesion_N);
+		csv_kn(b, f.effort.available_N);
+		for (int i = 0; i < ng; i++) {
+			ts_phys_forces(t, o, v, grads[i], INFINITY, &f);
+			csv_kn(b, f.resistance_N);
+		}
+		ts_buf_printf(b, "\n");
+	}
+}

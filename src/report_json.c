@@ -382,3 +382,76 @@ void ts_report_maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_ta
 		ts_report_vehicle_files(&j, files);
 	ts_json_close(&j, '}');
 }
+
+/* ---- the forces at one speed ---- */
+
+void ts_report_unit_transfer(const struct ts_train *t, size_t g, const struct ts_phys_opts *o,
+			     double speed, struct ts_report_unit *u)
+{
+	const struct ts_vehicle *v = t->groups[g].v;
+	const struct ts_suspension *s = &v->suspension;
+	struct ts_effort ef;
+	ts_phys_unit_effort(v, o, speed, &ef);
+	const struct ts_adhesion *ad =
+		o->adhesion.model == TS_ADH_VEHICLE ? &v->adhesion : &o->adhesion;
+	double phi = v->adhesive_mass_kg / v->mass_kg, q[2];
+	ts_pitch_static_loads(s, 1, q);
+	double W = v->mass_kg * o->gravity_mps2, dq = ef.available_N * s->drawbar_height_m /
+						      (s->L1_m + s->L2_m);
+	u->v = v;
+	u->factor = ts_pitch_adhesion_factor(s, phi, ts_phys_adhesion_mu(ad, speed));
+	u->effort_N = ef.available_N;
+	u->q_front_N = W * q[0] / (q[0] + q[1]) - dq;
+	u->q_rear_N = W * q[1] / (q[0] + q[1]) + dq;
+	u->mu_needed = ef.motor_N > 0 ? ts_pitch_adhesion_required(s, phi, o->gravity_mps2 *
+								     v->adhesive_mass_kg, ef.motor_N)
+				      : 0;
+}
+
+void ts_report_forces_json(struct ts_buf *b, const struct ts_train *t, const struct ts_forces *f,
+			   double radius_m, const struct ts_phys_opts *o)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "train", t->spec);
+	ts_report_vehicle_files(&j, t);
+	ts_json_num(&j, "speed_kmh", f->speed_mps * 3.6);
+	ts_json_num(&j, "mass_t", f->mass_kg / 1000);
+	ts_json_num(&j, "adhesive_mass_t", t->adhesive_mass_kg / 1000);
+	ts_json_num(&j, "radius_m", isinf(radius_m) ? 0 : radius_m);
+	ts_json_num(&j, "w_train_permille", f->w_train_permille);
+	ts_json_num(&j, "w_curve_permille", f->w_curve_permille);
+	ts_json_num(&j, "w_gradient_permille", f->w_gradient_permille);
+	ts_json_num(&j, "w_total_permille", f->w_total_permille);
+	ts_json_num(&j, "resistance_kn", f->resistance_N / 1000);
+	/* an unlimited power (at rest, or a unit with only an effort table) or
+	 * adhesion (none) limit is null */
+	ts_json_num(&j, "effort_tractive_kn", f->effort.tractive_N / 1000);
+	ts_json_num(&j, "effort_power_kn", f->effort.power_N / 1000);
+	ts_json_num(&j, "effort_motor_kn", f->effort.motor_N / 1000);
+	ts_json_num(&j, "effort_adhesion_kn", f->effort.adhesion_N / 1000);
+	ts_json_num(&j, "effort_available_kn", f->effort.available_N / 1000);
+	ts_json_str(&j, "limited_by", ts_limit_name(f->effort.limit));
+	ts_json_num(&j, "adhesion_required", f->adhesion_required);
+	ts_json_num(&j, "surplus_kn", (f->effort.available_N - f->resistance_N) / 1000);
+	if (o->load_transfer) {
+		ts_json_open(&j, "load_transfer", '[');
+		for (size_t g = 0; g < t->ngroups; g++) {
+			if (!t->groups[g].v->has_traction || !t->groups[g].v->suspension.present)
+				continue;
+			struct ts_report_unit u;
+			ts_report_unit_transfer(t, g, o, f->speed_mps, &u);
+			ts_json_open(&j, NULL, '{');
+			ts_json_str(&j, "vehicle", u.v->id);
+			ts_json_num(&j, "adhesion_factor", u.factor);
+			ts_json_num(&j, "unit_effort_kn", u.effort_N / 1000);
+			ts_json_num(&j, "wheel_load_front_kn", u.q_front_N / 1000);
+			ts_json_num(&j, "wheel_load_rear_kn", u.q_rear_N / 1000);
+			ts_json_num(&j, "adhesion_required_unloaded", u.mu_needed);
+			ts_json_close(&j, '}');
+		}
+		ts_json_close(&j, ']');
+	}
+	ts_json_close(&j, '}');
+}

@@ -325,3 +325,60 @@ void ts_report_maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_ta
 			ts_buf_printf(b, "%9g %12s  %s\n", c->speed_mps * 3.6, "-", c->res.where);
 	}
 }
+
+/* ---- the forces at one speed ---- */
+
+/* @force_N in kN as text, or "unlimited" (a power limit at rest, an adhesion
+ * limit under adhesion none) */
+static const char *kn_text(char *buf, size_t n, double force_N)
+{
+	if (isfinite(force_N))
+		snprintf(buf, n, "%.2f kN", force_N / 1000);
+	else
+		snprintf(buf, n, "unlimited");
+	return buf;
+}
+
+void ts_report_forces_text(struct ts_buf *b, const struct ts_train *t, const struct ts_forces *f,
+			   double radius_m, const struct ts_phys_opts *o)
+{
+	char te[32], pw[32], ad[32];
+	ts_buf_printf(b, "train            %s: %.1f t, %zu traction unit%s, adhesive mass %.1f t\n",
+		      t->spec, t->mass_kg / 1000, t->traction_units,
+		      t->traction_units == 1 ? "" : "s", t->adhesive_mass_kg / 1000);
+	ts_buf_printf(b, "speed            %.2f km/h\n", f->speed_mps * 3.6);
+	if (isinf(radius_m))
+		ts_buf_printf(b, "place            gradient %.2f permille, straight track\n",
+			      f->w_gradient_permille);
+	else
+		ts_buf_printf(b, "place            gradient %.2f permille, curve radius %.*f m\n",
+			      f->w_gradient_permille, radius_m < 10 ? 3 : 0, radius_m);
+	ts_buf_printf(b, "resistance       train %.3f + curve %.3f + gradient %.3f = %.3f permille\n",
+		      f->w_train_permille, f->w_curve_permille, f->w_gradient_permille,
+		      f->w_total_permille);
+	ts_buf_printf(b, "                 = %.2f kN\n", f->resistance_N / 1000);
+	ts_buf_printf(b, "effort limits    tractive effort %s, power %s, adhesion %s\n",
+		      kn_text(te, sizeof te, f->effort.tractive_N),
+		      kn_text(pw, sizeof pw, f->effort.power_N),
+		      kn_text(ad, sizeof ad, f->effort.adhesion_N));
+	ts_buf_printf(b, "available        %.2f kN, limited by %s\n", f->effort.available_N / 1000,
+		      ts_limit_name(f->effort.limit));
+	ts_buf_printf(b, "adhesion needed  %.4f to transmit %.2f kN\n", f->adhesion_required,
+		      f->effort.motor_N / 1000);
+	ts_buf_printf(b, "surplus          %.2f kN (%s)\n",
+		      (f->effort.available_N - f->resistance_N) / 1000,
+		      f->effort.available_N >= f->resistance_N ? "can accelerate or hold"
+							       : "decelerates");
+	for (size_t g = 0; o->load_transfer && g < t->ngroups; g++) {
+		if (!t->groups[g].v->has_traction || !t->groups[g].v->suspension.present)
+			continue;
+		struct ts_report_unit u;
+		ts_report_unit_transfer(t, g, o, f->speed_mps, &u);
+		ts_buf_printf(b, "load transfer    %s: adhesion limit x %.4f; under %.2f kN wheel loads "
+				 "front %.2f kN, rear %.2f kN;\n"
+				 "                 the front wheelset needs adhesion %.4f to transmit "
+				 "the tractive-effort/power limit\n",
+			      u.v->id, u.factor, u.effort_N / 1000, u.q_front_N / 1000,
+			      u.q_rear_N / 1000, u.mu_needed);
+	}
+}

@@ -108,6 +108,25 @@ void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_tab
 /** A gradient table as text, one row per speed. */
 void ts_report_maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_table *t);
 
+/* ---- the forces (`trainsim forces`) ---- */
+
+/** The JSON object of `trainsim forces --json`: the forces @f of @t (from
+ * ts_phys_forces under @o) at one speed on a curve of @radius_m (INFINITY:
+ * straight, written as 0), an unlimited effort limit as null, and with
+ * o->load_transfer each traction unit's load transfer. */
+void ts_report_forces_json(struct ts_buf *b, const struct ts_train *t, const struct ts_forces *f,
+			   double radius_m, const struct ts_phys_opts *o);
+/** The same as the text of `trainsim forces`. */
+void ts_report_forces_text(struct ts_buf *b, const struct ts_train *t, const struct ts_forces *f,
+			   double radius_m, const struct ts_phys_opts *o);
+/** The tractive-effort diagram of @t under @o as CSV (`forces --table`):
+ * one row per speed from @from to @to (m/s) in steps of @step, its effort
+ * limits and available effort, and the resistance on each of the @ng
+ * gradients @grads (per mille) on straight track; an unlimited limit is an
+ * empty field. */
+void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const struct ts_phys_opts *o,
+			  double from, double to, double step, const double *grads, int ng);
+
 /* ---- text (report_text.c) ---- */
 
 /** One line "warning" padded to @width columns, then the sentence, for
