@@ -266,26 +266,6 @@ static int parse(const char *cmd, const char *usage, int argc, char **argv, stru
 	return 0;
 }
 
-/* @t tonnes rounded down to six significant digits, trailing zeros cut:
- * the train to check the answer with is never heavier than the answer,
- * which lies on the feasible side of a sharp boundary. */
-static void mass_down(char *buf, size_t n, double t)
-{
-	int dec = t >= 1 ? 5 - (int)floor(log10(t)) : 5;
-	if (dec < 0)
-		dec = 0;
-	double p = pow(10, dec);
-	snprintf(buf, n, "%.*f", dec, floor(t * p) / p);
-	char *dot = strchr(buf, '.');
-	if (dot) {
-		char *end = buf + strlen(buf);
-		while (end > dot + 1 && end[-1] == '0')
-			*--end = '\0';
-		if (end == dot + 1)
-			*dot = '\0';
-	}
-}
-
 int cmd_maxload(int argc, char **argv)
 {
 	struct args a;
@@ -357,74 +337,19 @@ int cmd_maxload(int argc, char **argv)
 		goto done;
 	}
 	char check[700];
-	char mass[64];
-	mass_down(mass, sizeof mass, r.mass_kg / 1000);
-	snprintf(check, sizeof check, "%s + %st*%s", a.c.train_spec, mass, a.wagon);
+	ts_report_maxload_check(check, sizeof check, a.c.train_spec, a.wagon, r.mass_kg);
 	/* the train to check with, as `trainsim run` builds it: its vehicles' files */
 	if (a.c.json && ts_train_build(stock, check, &checked, &e)) {
 		rc = cli_fail(&e);
 		goto done;
 	}
+	struct ts_maxload_query q = {a.c.train_spec, a.wagon, steady, a.start, a.speed,
+				     a.min_speed, check, checked};
 	struct ts_buf b = TS_BUF_INIT;
-	if (a.c.json) {
-		struct ts_json j;
-		ts_json_init(&j, &b);
-		ts_json_open(&j, NULL, '{');
-		ts_json_str(&j, "locomotives", a.c.train_spec);
-		ts_json_str(&j, "wagon", a.wagon);
-		ts_json_num(&j, "max_trailing_mass_t", r.mass_kg / 1000);
-		ts_json_int(&j, "max_wagons", r.wagons);
-		ts_json_num(&j, "wagon_gross_mass_t", r.wagon_gross_kg / 1000);
-		ts_json_str(&j, "limited_by", ts_bind_name(r.limited_by));
-		ts_json_str(&j, "where", r.where);
-		ts_json_int(&j, "evaluations", r.evaluations);
-		if (steady) {
-			ts_json_num(&j, "effort_available_kn", r.effort_N / 1000);
-			ts_json_num(&j, "resistance_kn", r.resistance_N / 1000);
-		}
-		if (!steady || a.start) {
-			ts_json_num(&j, "min_start_acceleration_mps2", r.start_accel_mps2);
-			ts_json_num(&j, "start_effort_kn", r.start_effort_N / 1000);
-			ts_json_num(&j, "start_resistance_kn", r.start_resistance_N / 1000);
-			ts_json_num(&j, "start_acceleration_kn", r.start_accel_N / 1000);
-		}
-		if (!steady) {
-			ts_json_num(&j, "running_time_s", r.running_time_s);
-			if (a.min_speed > 0) {
-				ts_json_num(&j, "min_speed_kmh", a.min_speed * 3.6);
-				ts_json_num(&j, "min_speed_in_force_km", r.min_speed_in_force_m / 1000);
-			}
-			ts_report_warnings(&j, r.nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r.warnings);
-		}
-		ts_json_str(&j, "train", check);
-		ts_report_vehicle_files(&j, checked);
-		ts_json_close(&j, '}');
-	} else {
-		ts_buf_printf(&b, "max trailing mass  %.1f t of %s behind %s\n", r.mass_kg / 1000,
-			      a.wagon, a.c.train_spec);
-		ts_buf_printf(&b, "fully loaded       %ld wagons of %.1f t\n", r.wagons,
-			      r.wagon_gross_kg / 1000);
-		ts_buf_printf(&b, "limited by         %s, %s\n", ts_bind_name(r.limited_by), r.where);
-		char at[32];
-		snprintf(at, sizeof at, "%g km/h", a.speed * 3.6);
-		if (steady && r.limited_by == TS_BIND_START)
-			ts_buf_printf(&b, "running at %-7s effort %.2f kN, resistance %.2f kN (the "
-					  "start binds)\n", at, r.effort_N / 1000, r.resistance_N / 1000);
-		else if (steady)
-			ts_buf_printf(&b, "at the answer      effort %.2f kN, resistance %.2f kN\n",
-				      r.effort_N / 1000, r.resistance_N / 1000);
-		else
-			ts_buf_printf(&b, "at the answer      running time %.1f s\n", r.running_time_s);
-		if (steady && a.start)
-			ts_buf_printf(&b, "starting           effort %.2f kN, resistance %.2f kN, "
-					  "%.3g m/s2 needs %.2f kN\n", r.start_effort_N / 1000,
-				      r.start_resistance_N / 1000, r.start_accel_mps2,
-				      r.start_accel_N / 1000);
-		ts_buf_printf(&b, "evaluations        %d\n", r.evaluations);
-		ts_buf_printf(&b, "check with         --train '%s'\n", check);
-		ts_report_text_warnings(&b, 19, r.nwarnings,
-					(const char(*)[TS_SIM_WARNING_LEN])r.warnings);
-	}
+	if (a.c.json)
+		ts_report_maxload_json(&b, &q, &r);
+	else
+		ts_report_maxload_text(&b, &q, &r);
 	rc = cli_stdout(&b);
 	ts_buf_release(&b);
 done:
@@ -500,45 +425,12 @@ int cmd_maxgrade(int argc, char **argv)
 		rc = cli_fail(&e);
 		goto done;
 	}
+	struct ts_maxgrade_query q = {a.c.train_spec, t, bank, a.start};
 	struct ts_buf b = TS_BUF_INIT;
-	if (a.c.json) {
-		struct ts_json j;
-		ts_json_init(&j, &b);
-		ts_json_open(&j, NULL, '{');
-		ts_json_str(&j, "train", a.c.train_spec);
-		ts_report_vehicle_files(&j, t);
-		ts_json_num(&j, "max_gradient_permille", r.gradient_permille);
-		ts_json_str(&j, "limited_by", ts_bind_name(r.limited_by));
-		ts_json_str(&j, "where", r.where);
-		ts_json_int(&j, "evaluations", r.evaluations);
-		if (bank)
-			ts_json_num(&j, "lowest_speed_kmh", r.lowest_speed_mps * 3.6);
-		else {
-			ts_json_num(&j, "effort_available_kn", r.effort_N / 1000);
-			ts_json_num(&j, "resistance_kn", r.resistance_N / 1000);
-		}
-		if (a.start) {
-			/* the same keys as maxload's start figures */
-			ts_json_num(&j, "min_start_acceleration_mps2", r.start_accel_mps2);
-			ts_json_num(&j, "start_effort_kn", r.effort_N / 1000);
-			ts_json_num(&j, "start_resistance_kn", r.resistance_N / 1000);
-			ts_json_num(&j, "start_acceleration_kn", r.start_accel_N / 1000);
-		}
-		ts_json_close(&j, '}');
-	} else {
-		ts_buf_printf(&b, "max gradient       %.3f permille for %s\n", r.gradient_permille,
-			      a.c.train_spec);
-		ts_buf_printf(&b, "limited by         %s, %s\n", ts_bind_name(r.limited_by), r.where);
-		if (a.start)
-			ts_buf_printf(&b, "at the answer      effort %.2f kN, resistance %.2f kN, "
-					  "%.3g m/s2 needs %.2f kN\n", r.effort_N / 1000,
-				      r.resistance_N / 1000, r.start_accel_mps2,
-				      r.start_accel_N / 1000);
-		else if (!bank)
-			ts_buf_printf(&b, "at the answer      effort %.2f kN, resistance %.2f kN\n",
-				      r.effort_N / 1000, r.resistance_N / 1000);
-		ts_buf_printf(&b, "evaluations        %d\n", r.evaluations);
-	}
+	if (a.c.json)
+		ts_report_maxgrade_json(&b, &q, &r);
+	else
+		ts_report_maxgrade_text(&b, &q, &r);
 	rc = cli_stdout(&b);
 	ts_buf_release(&b);
 done:

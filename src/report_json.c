@@ -311,6 +311,73 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_close(&j, '}');
 }
 
+/* ---- one answer of maxload and maxgrade ---- */
+
+void ts_report_maxload_json(struct ts_buf *b, const struct ts_maxload_query *q,
+			    const struct ts_maxload_result *r)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "locomotives", q->locos);
+	ts_json_str(&j, "wagon", q->wagon);
+	ts_json_num(&j, "max_trailing_mass_t", r->mass_kg / 1000);
+	ts_json_int(&j, "max_wagons", r->wagons);
+	ts_json_num(&j, "wagon_gross_mass_t", r->wagon_gross_kg / 1000);
+	ts_json_str(&j, "limited_by", ts_bind_name(r->limited_by));
+	ts_json_str(&j, "where", r->where);
+	ts_json_int(&j, "evaluations", r->evaluations);
+	if (q->steady) {
+		ts_json_num(&j, "effort_available_kn", r->effort_N / 1000);
+		ts_json_num(&j, "resistance_kn", r->resistance_N / 1000);
+	}
+	if (!q->steady || q->start) {
+		ts_json_num(&j, "min_start_acceleration_mps2", r->start_accel_mps2);
+		ts_json_num(&j, "start_effort_kn", r->start_effort_N / 1000);
+		ts_json_num(&j, "start_resistance_kn", r->start_resistance_N / 1000);
+		ts_json_num(&j, "start_acceleration_kn", r->start_accel_N / 1000);
+	}
+	if (!q->steady) {
+		ts_json_num(&j, "running_time_s", r->running_time_s);
+		if (q->min_speed_mps > 0) {
+			ts_json_num(&j, "min_speed_kmh", q->min_speed_mps * 3.6);
+			ts_json_num(&j, "min_speed_in_force_km", r->min_speed_in_force_m / 1000);
+		}
+		ts_report_warnings(&j, r->nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r->warnings);
+	}
+	ts_json_str(&j, "train", q->check);
+	ts_report_vehicle_files(&j, q->checked);
+	ts_json_close(&j, '}');
+}
+
+void ts_report_maxgrade_json(struct ts_buf *b, const struct ts_maxgrade_query *q,
+			     const struct ts_maxgrade_result *r)
+{
+	struct ts_json j;
+	ts_json_init(&j, b);
+	ts_json_open(&j, NULL, '{');
+	ts_json_str(&j, "train", q->spec);
+	ts_report_vehicle_files(&j, q->train);
+	ts_json_num(&j, "max_gradient_permille", r->gradient_permille);
+	ts_json_str(&j, "limited_by", ts_bind_name(r->limited_by));
+	ts_json_str(&j, "where", r->where);
+	ts_json_int(&j, "evaluations", r->evaluations);
+	if (q->bank)
+		ts_json_num(&j, "lowest_speed_kmh", r->lowest_speed_mps * 3.6);
+	else {
+		ts_json_num(&j, "effort_available_kn", r->effort_N / 1000);
+		ts_json_num(&j, "resistance_kn", r->resistance_N / 1000);
+	}
+	if (q->start) {
+		/* the same keys as maxload's start figures */
+		ts_json_num(&j, "min_start_acceleration_mps2", r->start_accel_mps2);
+		ts_json_num(&j, "start_effort_kn", r->effort_N / 1000);
+		ts_json_num(&j, "start_resistance_kn", r->resistance_N / 1000);
+		ts_json_num(&j, "start_acceleration_kn", r->start_accel_N / 1000);
+	}
+	ts_json_close(&j, '}');
+}
+
 /* ---- the load and gradient tables ---- */
 
 void ts_report_maxload_table_json(struct ts_buf *b, const struct ts_maxload_table *t,

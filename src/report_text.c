@@ -3,6 +3,7 @@
  * report_json.c. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "trainsim/report.h"
 #include "internal.h"
@@ -239,6 +240,72 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      kwh(c->totals.energy_linear_J), kwh(c->totals.energy_mareco_J),
 			      pct(p2, sizeof p2, 7, E_min - E_eco, E_min));
 	text_tt_stops(b, tt, c);
+}
+
+/* ---- one answer of maxload and maxgrade ---- */
+
+void ts_report_maxload_check(char *buf, size_t n, const char *locos, const char *wagon,
+			     double mass_kg)
+{
+	double t = mass_kg / 1000;
+	int dec = t >= 1 ? 5 - (int)floor(log10(t)) : 5;
+	if (dec < 0)
+		dec = 0;
+	double p = pow(10, dec);
+	char mass[64];
+	snprintf(mass, sizeof mass, "%.*f", dec, floor(t * p) / p);
+	char *dot = strchr(mass, '.');
+	if (dot) {
+		char *end = mass + strlen(mass);
+		while (end > dot + 1 && end[-1] == '0')
+			*--end = '\0';
+		if (end == dot + 1)
+			*dot = '\0';
+	}
+	snprintf(buf, n, "%s + %st*%s", locos, mass, wagon);
+}
+
+void ts_report_maxload_text(struct ts_buf *b, const struct ts_maxload_query *q,
+			    const struct ts_maxload_result *r)
+{
+	ts_buf_printf(b, "max trailing mass  %.1f t of %s behind %s\n", r->mass_kg / 1000, q->wagon,
+		      q->locos);
+	ts_buf_printf(b, "fully loaded       %ld wagons of %.1f t\n", r->wagons,
+		      r->wagon_gross_kg / 1000);
+	ts_buf_printf(b, "limited by         %s, %s\n", ts_bind_name(r->limited_by), r->where);
+	char at[32];
+	snprintf(at, sizeof at, "%g km/h", q->speed_mps * 3.6);
+	if (q->steady && r->limited_by == TS_BIND_START)
+		ts_buf_printf(b, "running at %-7s effort %.2f kN, resistance %.2f kN (the "
+				 "start binds)\n", at, r->effort_N / 1000, r->resistance_N / 1000);
+	else if (q->steady)
+		ts_buf_printf(b, "at the answer      effort %.2f kN, resistance %.2f kN\n",
+			      r->effort_N / 1000, r->resistance_N / 1000);
+	else
+		ts_buf_printf(b, "at the answer      running time %.1f s\n", r->running_time_s);
+	if (q->steady && q->start)
+		ts_buf_printf(b, "starting           effort %.2f kN, resistance %.2f kN, "
+				 "%.3g m/s2 needs %.2f kN\n", r->start_effort_N / 1000,
+			      r->start_resistance_N / 1000, r->start_accel_mps2,
+			      r->start_accel_N / 1000);
+	ts_buf_printf(b, "evaluations        %d\n", r->evaluations);
+	ts_buf_printf(b, "check with         --train '%s'\n", q->check);
+	ts_report_text_warnings(b, 19, r->nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r->warnings);
+}
+
+void ts_report_maxgrade_text(struct ts_buf *b, const struct ts_maxgrade_query *q,
+			     const struct ts_maxgrade_result *r)
+{
+	ts_buf_printf(b, "max gradient       %.3f permille for %s\n", r->gradient_permille, q->spec);
+	ts_buf_printf(b, "limited by         %s, %s\n", ts_bind_name(r->limited_by), r->where);
+	if (q->start)
+		ts_buf_printf(b, "at the answer      effort %.2f kN, resistance %.2f kN, "
+				 "%.3g m/s2 needs %.2f kN\n", r->effort_N / 1000,
+			      r->resistance_N / 1000, r->start_accel_mps2, r->start_accel_N / 1000);
+	else if (!q->bank)
+		ts_buf_printf(b, "at the answer      effort %.2f kN, resistance %.2f kN\n",
+			      r->effort_N / 1000, r->resistance_N / 1000);
+	ts_buf_printf(b, "evaluations        %d\n", r->evaluations);
 }
 
 /* ---- the load and gradient tables ---- */

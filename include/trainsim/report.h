@@ -83,6 +83,50 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
 
+/* ---- one answer of `trainsim maxload` and `trainsim maxgrade` ---- */
+
+/** What a maxload answer was asked, for its report (all borrowed). */
+struct ts_maxload_query {
+	const char *locos;            /* the traction units' spec (--train) */
+	const char *wagon;            /* the wagon's id (--wagon) */
+	int steady;                   /* 1: steady state at a speed on a gradient; 0: a route */
+	int start;                    /* steady: the train must also start there (--start) */
+	double speed_mps;             /* steady: the speed */
+	double min_speed_mps;         /* route: the minimum-speed rule (0: none) */
+	const char *check;            /* the spec of the train to check the answer with
+					 (ts_report_maxload_check) */
+	const struct ts_train *checked;  /* that train, for the JSON's vehicle files */
+};
+
+/** The spec "@locos + MASSt*@wagon" that checks a maxload answer of
+ * @mass_kg, into @buf of @n bytes: the mass in t rounded down to six
+ * significant digits, trailing zeros cut, so that the train is never
+ * heavier than the answer (which lies on the feasible side of a sharp
+ * boundary). */
+void ts_report_maxload_check(char *buf, size_t n, const char *locos, const char *wagon,
+			     double mass_kg);
+/** The JSON object of `trainsim maxload --json` for answer @r to @q. */
+void ts_report_maxload_json(struct ts_buf *b, const struct ts_maxload_query *q,
+			    const struct ts_maxload_result *r);
+/** The text of `trainsim maxload` for answer @r to @q. */
+void ts_report_maxload_text(struct ts_buf *b, const struct ts_maxload_query *q,
+			    const struct ts_maxload_result *r);
+
+/** What a maxgrade answer was asked (borrowed): the train's spec as given
+ * and the train; bank: over a bank (--length), start: from rest
+ * (--start), neither: steady state at a speed. */
+struct ts_maxgrade_query {
+	const char *spec;
+	const struct ts_train *train;
+	int bank, start;
+};
+/** The JSON object of `trainsim maxgrade --json` for answer @r to @q. */
+void ts_report_maxgrade_json(struct ts_buf *b, const struct ts_maxgrade_query *q,
+			     const struct ts_maxgrade_result *r);
+/** The text of `trainsim maxgrade` for answer @r to @q. */
+void ts_report_maxgrade_text(struct ts_buf *b, const struct ts_maxgrade_query *q,
+			     const struct ts_maxgrade_result *r);
+
 /* ---- the load and gradient tables (`maxload --gradients --speeds`,
  * `maxgrade --speeds`) ---- */
 
