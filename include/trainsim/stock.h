@@ -205,6 +205,13 @@ enum ts_status ts_train_with_load(const struct ts_train *base, const struct ts_v
 				  double count, struct ts_train **out, struct ts_err *e);
 void ts_train_free(struct ts_train *t);
 
+/** The first group of @t whose vehicle is @id, or with @id NULL the first
+ * whose vehicle has a suspension block: its index into *@group and the
+ * length of the vehicles ahead of it (counts times lengths, m) into
+ * *@ahead_m (may be NULL).  Returns 1, or 0 with nothing set when there
+ * is none (train_find.c). */
+int ts_train_find(const struct ts_train *t, const char *id, size_t *group, double *ahead_m);
+
 /** Name of a vehicle kind ("locomotive"). */
 const char *ts_kind_name(enum ts_kind k);
 

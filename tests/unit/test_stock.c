@@ -1089,6 +1089,36 @@ static void test_inputs(void)
 	ts_stock_free(s);
 }
 
+/* ts_train_find: the group of a vehicle and the length ahead of it.  The
+ * lengths are the shipped files': el18 18.5 m, seed_coach 26.4 m. */
+static void test_find(void)
+{
+	struct ts_stock *s = ts_stock_open("rolling_stock");
+	struct ts_train *t = s ? build(s, "el18 + 2*seed_coach + wagon_4x18t") : NULL;
+	if (!t) {
+		CHECK(0, "no train to look in");
+		ts_stock_free(s);
+		return;
+	}
+	size_t g = 99;
+	double ahead = -1;
+	CHECK(ts_train_find(t, "seed_coach", &g, &ahead) == 1 && g == 1, "seed_coach: group %zu", g);
+	CHECK_NEAR(ahead, 18.5, 0, 0, "ahead of seed_coach: the el18 alone");
+	CHECK(ts_train_find(t, "wagon_4x18t", &g, &ahead) == 1 && g == 2, "wagon: group %zu", g);
+	CHECK_NEAR(ahead, 18.5 + 2 * 26.4, 1e-12, 0, "ahead of the wagon: el18 + 2 x 26.4 m");
+	CHECK(ts_train_find(t, NULL, &g, NULL) == 1 && g == 1,
+	      "the first with a suspension block is seed_coach: group %zu", g);
+	CHECK(ts_train_find(t, "el18", &g, &ahead) == 1 && g == 0 && ahead == 0,
+	      "el18: group %zu, %g m ahead", g, ahead);
+	g = 99;
+	CHECK(ts_train_find(t, "db_425", &g, &ahead) == 0 && g == 99, "db_425 is not in the train");
+	ts_train_free(t);
+	t = build(s, "el18");
+	CHECK(t && ts_train_find(t, NULL, &g, NULL) == 0, "el18 alone has no suspension block");
+	ts_train_free(t);
+	ts_stock_free(s);
+}
+
 int main(void)
 {
 	check_traps();
@@ -1110,6 +1140,7 @@ int main(void)
 	test_file_term_errors();
 	test_with_load();
 	test_inputs();
+	test_find();
 	cleanup();
 	return check_done("test_stock");
 }
