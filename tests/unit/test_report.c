@@ -1,0 +1,291 @@
+/* test_report.c - the library's report writers (report_*.c) on results
+ * made by hand, so every figure is a hand calculation, and the timetable
+ * check (timetable_check.c) with dwells of its own on the demo line. */
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "trainsim/trainsim.h"
+
+/* Whether the text of @b holds @want (a whole JSON member, a CSV line). */
+static int holds(const struct ts_buf *b, const char *want)
+{
+	return !b->failed && b->data && strstr(b->data, want) != NULL;
+}
+
+#define CHECK_HOLDS(b, want) CHECK(holds((b), (want)), "no '%s' in:\n%s", (want), \
+				   (b)->data ? (b)->data : "(empty)")
+#define CHECK_LACKS(b, what) CHECK(!holds((b), (what)), "'%s' should not be in:\n%s", (what), \
+				   (b)->data ? (b)->data : "(empty)")
+
+/* A run of 1 km from A to B made up by hand: 100 s moving, 130 s in all,
+ * round energies in J so that each kWh is exact (1 kWh = 3.6e6 J). */
+static void hand_run(struct ts_route *rt, struct ts_stop stops[2], struct ts_sim_result *r,
+		     struct ts_stop_result sr[2], struct ts_section_result *sec)
+{
+	memset(rt, 0, sizeof *rt);
+	/* a quote, a backslash and a newline, which JSON must escape */
+	snprintf(rt->name, sizeof rt->name, "line \"A\\B\"\n2");
+	memset(stops, 0, 2 * sizeof *stops);
+	snprintf(stops[0].name, sizeof stops[0].name, "A");
+	snprintf(stops[1].name, sizeof stops[1].name, "B");
+	stops[1].at_m = 1000;
+	rt->nstops = 2;
+	rt->stops = stops;
+	memset(r, 0, sizeof *r);
+	r->run_time_s = 130;
+	r->running_time_s = 100;
+	r->distance_m = 1000;
+	r->max_speed_mps = 20;
+	r->energy_wheel_J = 7.2e6;          /* 2 kWh */
+	r->energy_braking_J = 3.6e6;        /* 1 kWh */
+	r->energy_electric_brake_J = 0.9e6; /* 0.25 kWh, so friction 0.75 kWh */
+	r->energy_input_J = 1.8e7;          /* 5 kWh */
+	r->max_stop_error_m = NAN;          /* printed as null */
+	r->nwarnings = 1;
+	snprintf(r->warnings[0], sizeof r->warnings[0], "held\tthere");
+	r->steps = 42;
+	memset(sr, 0, 2 * sizeof *sr);
+	sr[0].name = "A";
+	sr[1].name = "B";
+	sr[1].position_m = 1000;
+	sr[1].arrival_s = sr[1].departure_s = 130;
+	r->nstops = 2;
+	r->stops = sr;
+	memset(sec, 0, sizeof *sec);
+	sec->to = 1;
+	sec->distance_m = 1000;
+	sec->running_time_s = 100;
+	sec->energy_input_J = 1.8e7;
+	r->nsections = 1;
+	r->sections = sec;
+}
+
+static void test_run_json(const struct ts_train *t)
+{
+	struct ts_route rt;
+	struct ts_stop stops[2];
+	struct ts_sim_result r;
+	struct ts_stop_result sr[2];
+	struct ts_section_result sec;
+	hand_run(&rt, stops, &r, sr, &sec);
+	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL);
+	/* escaping: \" and \\ as such, a control character as \u00XX */
+	CHECK_HOLDS(&b, "\"route\": \"line \\\"A\\\\B\\\"\\u000a2\",");
+	CHECK_HOLDS(&b, "\"train\": \"el18\",");
+	CHECK_HOLDS(&b, "\"vehicle_files\": {\n    \"el18\": \"rolling_stock/el18.yaml\"\n  },");
+	/* 1000 m in 100 s: 10 m/s = 36 km/h; 20 m/s = 72 km/h */
+	CHECK_HOLDS(&b, "\"average_speed_kmh\": 36,");
+	CHECK_HOLDS(&b, "\"max_speed_kmh\": 72,");
+	/* 7.2e6 J / 3.6e6 = 2 kWh; friction = (3.6e6 - 0.9e6) / 3.6e6 = 0.75 kWh */
+	CHECK_HOLDS(&b, "\"energy_wheel_kwh\": 2,");
+	CHECK_HOLDS(&b, "\"energy_electric_braking_kwh\": 0.25,");
+	CHECK_HOLDS(&b, "\"energy_friction_braking_kwh\": 0.75,");
+	CHECK_HOLDS(&b, "\"energy_input_is\": \"pantograph\",");
+	/* 5 kWh over 1 km */
+	CHECK_HOLDS(&b, "\"energy_input_kwh_per_train_km\": 5,");
+	CHECK_HOLDS(&b, "\"max_stop_error_m\": null,");
+	CHECK_HOLDS(&b, "\"warnings\": [\n    \"held\\u0009there\"\n  ],");
+	CHECK_HOLDS(&b, "\"integrator_steps\": 42,");
+	CHECK_HOLDS(&b, "\"from\": \"A\",\n      \"to\": \"B\",");
+	CHECK_LACKS(&b, "min_speed_kmh");
+	CHECK_LACKS(&b, "load_transfer");
+	CHECK_LACKS(&b, "dynamics");
+	CHECK(b.len > 0 && b.data[0] == '{' && !strcmp(b.data + b.len - 2, "}\n"),
+	      "one object, ending in a newline");
+	ts_buf_release(&b);
+
+	/* the minimum-speed rule adds its keys: 25 m/s = 90 km/h */
+	so.min_speed_mps = 25;
+	r.min_speed_in_force_m = 500;
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL);
+	CHECK_HOLDS(&b, "\"min_speed_kmh\": 90,");
+	CHECK_HOLDS(&b, "\"min_speed_in_force_km\": 0.5,");
+	ts_buf_release(&b);
+
+	/* --dynamics without a suspended vehicle: modes and stretches, no pitch */
+	struct ts_stretch x = {"sleeper passing 0.60 m x1", "ballast resonance", 100, 300, 12.5};
+	struct ts_run_dynamics dyn = {NULL, NULL, NULL, 0, NULL, 1, &x};
+	ts_report_run_json(&b, &rt, t, &so, &r, &dyn);
+	CHECK_HOLDS(&b, "\"dynamics\": {\n    \"modes\": [],");
+	CHECK_HOLDS(&b, "\"target\": \"ballast resonance\",\n        \"from_m\": 100,");
+	CHECK_HOLDS(&b, "\"duration_s\": 12.5");
+	CHECK_LACKS(&b, "\"pitch\"");
+	ts_buf_release(&b);
+}
+
+static void test_run_text(const struct ts_train *t)
+{
+	struct ts_route rt;
+	struct ts_stop stops[2];
+	struct ts_sim_result r;
+	struct ts_stop_result sr[2];
+	struct ts_section_result sec;
+	hand_run(&rt, stops, &r, sr, &sec);
+	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL);
+	/* 130 s = 0:02:10 */
+	CHECK_HOLDS(&b, "run time       0:02:10 (130.0 s), moving 100.0 s\n");
+	CHECK_HOLDS(&b, "distance       1.000 km\n");
+	CHECK_HOLDS(&b, "(electric 0.2, friction 0.8)\n");
+	CHECK_HOLDS(&b, "at the pantograph 5.0 kWh, 5.00 kWh per train-km\n");
+	CHECK_HOLDS(&b, "warning        held\tthere\n");
+	ts_buf_release(&b);
+}
+
+static void test_course_csv(void)
+{
+	/* 10 m/s = 36 km/h, 2000 N = 2 kN, 20000 W = 20 kW, 3.6e6 J = 1 kWh */
+	struct ts_trace_row row = {1.5, 10, 10, 0.5, TS_REG_ACCEL, 2000, 0, 1, 2, 3, 20000, 3.6e6};
+	struct ts_sim_result r;
+	memset(&r, 0, sizeof r);
+	r.ntrace = 1;
+	r.trace = &row;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_course_csv(&b, &r);
+	CHECK_STR(b.data,
+		  "t_s,s_m,v_kmh,a_mps2,regime,effort_kn,brake_kn,w_train_permille,"
+		  "w_gradient_permille,w_curve_permille,power_kw,energy_kwh\n"
+		  "1.5000,10.0000,36.0000,0.500000,accelerate,2.0000,0.0000,1.00000,2.00000,"
+		  "3.00000,20.000,1.000000\n",
+		  "the course CSV");
+	ts_buf_release(&b);
+}
+
+static void test_maxload_check(void)
+{
+	char spec[128];
+	/* 1234.56789 t: six significant digits, rounded down: 1234.56 */
+	ts_report_maxload_check(spec, sizeof spec, "el18", "wagon_4x18t", 1234567.89);
+	CHECK_STR(spec, "el18 + 1234.56t*wagon_4x18t", "1234.56789 t rounded down");
+	/* 80 t: 80.0000, its zeros and point cut */
+	ts_report_maxload_check(spec, sizeof spec, "2*el18", "w", 80000);
+	CHECK_STR(spec, "2*el18 + 80t*w", "80 t");
+}
+
+/* The demo line (Alpha 0, Bravo 14.6 km dwell 60 s, Charlie 27.9 km dwell
+ * 45 s, Delta 42 km) under a timetable of its own: Bravo - Charlie in 60 s,
+ * which no train runs (13.3 km at 160 km/h take 299 s), and 120 s at
+ * Charlie instead of the route's 45 s. */
+static const char timetable[] =
+	"name: Test \"quoted\"\n"
+	"train: el18\n"
+	"route: %s/routes/demo.yaml\n"
+	"supplement: 3 min/100km\n"
+	"stops:\n"
+	"  - {name: Alpha, depart: \"10:00:00\"}\n"
+	"  - {name: Bravo, arrive: \"10:10:00\", depart: \"10:11:00\"}\n"
+	"  - {name: Charlie, arrive: \"10:12:00\", dwell: 120 s}\n"
+	"  - {name: Delta, arrive: \"10:30:00\"}\n";
+
+static void check_tt(const struct ts_tt_check *c, const struct ts_route *rt)
+{
+	const struct ts_tt_section *s = c->sections;
+	CHECK(c->nsections == 3, "%zu sections", c->nsections);
+	/* 10:10:00 - 10:00:00, 10:12:00 - 10:11:00, 10:30:00 - 10:14:00 */
+	CHECK_NEAR(s[0].scheduled_s, 600, 0, 0, "Alpha - Bravo scheduled");
+	CHECK_NEAR(s[1].scheduled_s, 60, 0, 0, "Bravo - Charlie scheduled");
+	CHECK_NEAR(s[2].scheduled_s, 960, 0, 0, "Charlie - Delta scheduled");
+	/* 3 min per 100 km: 180 s x 14.6 / 100, x 13.3 / 100, x 14.1 / 100 */
+	CHECK_NEAR(s[0].required_s, 26.28, 1e-12, 0, "supplement Alpha - Bravo");
+	CHECK_NEAR(s[1].required_s, 23.94, 1e-12, 0, "supplement Bravo - Charlie");
+	CHECK_NEAR(s[2].required_s, 25.38, 1e-12, 0, "supplement Charlie - Delta");
+	CHECK(s[0].eco.minimum_s < 600 && s[1].eco.minimum_s > 299, "minimum %.1f s, %.1f s",
+	      s[0].eco.minimum_s, s[1].eco.minimum_s);
+	CHECK(!c->totals.feasible, "an infeasible section makes the timetable infeasible");
+	CHECK_NEAR(c->totals.scheduled_s, 1620, 0, 0, "600 + 60 + 960 s scheduled");
+	/* on time at Bravo, it leaves at 10:11:00 (36660 s) and may take until
+	 * 10:12:00; late at Charlie, it dwells 120 s, so Charlie - Delta may
+	 * take 37800 - (36660 + T1 + 120) = 1020 - T1 */
+	double t0 = s[0].eco.minimum_s, t1 = s[1].eco.minimum_s, t2 = s[2].eco.minimum_s;
+	CHECK_NEAR(s[1].allowed_s, 60, 0, 0, "Bravo - Charlie allowed");
+	CHECK_NEAR(s[2].allowed_s, 1020 - t1, 1e-9, 0, "Charlie - Delta allowed");
+	CHECK(isnan(c->driven_arrival_s[0]) && isnan(c->driven_departure_s[3]),
+	      "no arrival at the first stop, no departure from the last");
+	CHECK_NEAR(c->driven_arrival_s[1], 36000 + t0, 1e-9, 0, "arrival at Bravo");
+	CHECK_NEAR(c->driven_departure_s[1], 36660, 0, 0, "departure from Bravo, on time");
+	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 120, 1e-9, 0, "departure from Charlie");
+	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 120 + t2, 1e-9, 0, "arrival at Delta");
+	/* the recorded run dwells as the timetable says; the route is as read */
+	const struct ts_stop_result *st = c->driven.stops;
+	CHECK(c->driven.nstops == 4, "%zu stops recorded", c->driven.nstops);
+	CHECK_NEAR(st[1].departure_s - st[1].arrival_s, 60, 1e-9, 0, "dwell at Bravo");
+	CHECK_NEAR(st[2].departure_s - st[2].arrival_s, 120, 1e-9, 0, "dwell at Charlie");
+	CHECK_NEAR(rt->stops[2].dwell_s, 45, 0, 0, "the route's own dwell at Charlie");
+	CHECK(st[2].name == rt->stops[2].name, "the stop names are the route's");
+}
+
+static void test_timetable(const struct ts_train *t)
+{
+	char dir[64], file[128], cwd[512], text[1024];
+	snprintf(dir, sizeof dir, "/tmp/trainsim_test_report_XXXXXX");
+	snprintf(file, sizeof file, "%s/tt.yaml", mkdtemp(dir) ? dir : "/nonexistent");
+	FILE *f = getcwd(cwd, sizeof cwd) ? fopen(file, "w") : NULL;
+	snprintf(text, sizeof text, timetable, cwd);
+	if (!f || fputs(text, f) < 0 || fclose(f)) {
+		CHECK(0, "cannot write %s", file);
+		return;
+	}
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_timetable *tt = NULL;
+	struct ts_route *rt = NULL;
+	struct ts_sim *sim = NULL;
+	struct ts_tt_check c;
+	memset(&c, 0, sizeof c);
+	struct ts_tt_check_opts o = TS_TT_CHECK_OPTS_INIT;
+	o.record = 1;
+	enum ts_status st = ts_timetable_load(file, &tt, &e);
+	if (!st && !(st = ts_route_load(tt->route, &rt, &e)) && !(st = ts_timetable_bind(tt, rt, &e)) &&
+	    !(st = ts_sim_new(rt, t, &o.sim, &sim, &e)))
+		st = ts_timetable_check(sim, tt, rt, t, &o, &c, &e);
+	CHECK(st == TS_OK, "the check: %s", e.msg);
+	if (!st) {
+		check_tt(&c, rt);
+		struct ts_buf b = TS_BUF_INIT;
+		ts_report_timetable_json(&b, tt, rt, t, &c);
+		CHECK_HOLDS(&b, "\"timetable\": \"Test \\\"quoted\\\"\",");
+		CHECK_HOLDS(&b, "\"supplement_required_s\": 26.28,");
+		CHECK_HOLDS(&b, "\"scheduled_s\": 60,");
+		CHECK_HOLDS(&b, "\"feasible\": false,");
+		CHECK_HOLDS(&b, "\"minimum_arrival_s\": null,");
+		CHECK_HOLDS(&b, "\"scheduled_departure_s\": 36840,");
+		CHECK_LACKS(&b, "eco_s");
+		ts_buf_release(&b);
+	}
+	ts_timetable_check_release(&c);
+	CHECK(!c.sections && !c.driven.stops, "released and zeroed");
+	ts_timetable_check_release(&c);
+	ts_sim_free(sim);
+	ts_route_free(rt);
+	ts_timetable_free(tt);
+	unlink(file);
+	rmdir(dir);
+}
+
+int main(void)
+{
+	check_traps();
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_stock *stock = ts_stock_open("rolling_stock");
+	struct ts_train *t = NULL;
+	CHECK(stock && ts_train_build(stock, "el18", &t, &e) == TS_OK, "el18: %s", e.msg);
+	if (t) {
+		test_run_json(t);
+		test_run_text(t);
+		test_timetable(t);
+	}
+	test_course_csv();
+	test_maxload_check();
+	ts_train_free(t);
+	ts_stock_free(stock);
+	return check_done("test_report");
+}
