@@ -63,17 +63,18 @@ static void csv_kn(struct ts_buf *b, double force_N)
 }
 
 void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const struct ts_phys_opts *o,
-			  double from, double to, double step, const double *grads, int ng)
+			  double from_mps, double to_mps, double step_mps,
+			  const double *grads_permille, int ng)
 {
 	/* the columns of --json; an unlimited limit is an empty field */
 	ts_buf_printf(b, "speed_kmh,effort_tractive_kn,effort_power_kn,effort_motor_kn,"
 			 "effort_adhesion_kn,effort_available_kn");
 	for (int i = 0; i < ng; i++)
-		ts_buf_printf(b, ",resistance_%g_permille_kn", grads[i]);
+		ts_buf_printf(b, ",resistance_%g_permille_kn", grads_permille[i]);
 	ts_buf_printf(b, "\n");
-	long n = lround((to - from) / step);
+	long n = lround((to_mps - from_mps) / step_mps);
 	for (long k = 0; k <= n; k++) {
-		double v = from + (double)k * step;
+		double v = from_mps + (double)k * step_mps;
 		struct ts_forces f;
 		ts_phys_forces(t, o, v, 0, INFINITY, &f);
 		ts_buf_printf(b, "%.3f", v * 3.6);
@@ -83,7 +84,7 @@ void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const stru
 		csv_kn(b, f.effort.adhesion_N);
 		csv_kn(b, f.effort.available_N);
 		for (int i = 0; i < ng; i++) {
-			ts_phys_forces(t, o, v, grads[i], INFINITY, &f);
+			ts_phys_forces(t, o, v, grads_permille[i], INFINITY, &f);
 			csv_kn(b, f.resistance_N);
 		}
 		ts_buf_printf(b, "\n");

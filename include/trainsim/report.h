@@ -102,7 +102,7 @@ struct ts_maxload_query {
  * @mass_kg, into @buf of @n bytes: the mass in t rounded down to six
  * significant digits, trailing zeros cut, so that the train is never
  * heavier than the answer (which lies on the feasible side of a sharp
- * boundary). */
+ * boundary); report_text.c. */
 void ts_report_maxload_check(char *buf, size_t n, const char *locos, const char *wagon,
 			     double mass_kg);
 /** The JSON object of `trainsim maxload --json` for answer @r to @q. */
@@ -164,12 +164,13 @@ void ts_report_forces_json(struct ts_buf *b, const struct ts_train *t, const str
 void ts_report_forces_text(struct ts_buf *b, const struct ts_train *t, const struct ts_forces *f,
 			   double radius_m, const struct ts_phys_opts *o);
 /** The tractive-effort diagram of @t under @o as CSV (`forces --table`):
- * one row per speed from @from to @to (m/s) in steps of @step, its effort
- * limits and available effort, and the resistance on each of the @ng
- * gradients @grads (per mille) on straight track; an unlimited limit is an
- * empty field. */
+ * one row per speed from @from_mps to @to_mps in steps of @step_mps, its
+ * effort limits and available effort, and the resistance on each of the
+ * @ng gradients @grads_permille on straight track; an unlimited limit is
+ * an empty field. */
 void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const struct ts_phys_opts *o,
-			  double from, double to, double step, const double *grads, int ng);
+			  double from_mps, double to_mps, double step_mps,
+			  const double *grads_permille, int ng);
 
 /* ---- text (report_text.c) ---- */
 
