@@ -184,4 +184,29 @@ static inline int ts_kn_digits(double a_N, double b_N)
 	return k;
 }
 
+/* --- the reports (report_*.c) --- */
+
+/* limited_by of a load-table cell where the locomotives alone cannot hold
+ * the speed or start (JSON and CSV) */
+#define TS_REPORT_NO_LOAD "locomotives alone"
+
+/** Load transfer at the start (`--load-transfer`): for vehicle @v under
+ * @o, the adhesion coefficient *@mu at rest and the factor *@factor that
+ * its most unloaded wheelset puts on mu Q (ts_pitch_adhesion_factor).
+ * Returns 0, setting nothing, for a vehicle load transfer leaves alone (no
+ * traction or no suspension block); report_json.c. */
+int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
+			     double *factor);
+
+/* --load-transfer at one speed: one traction unit of a group under its own
+ * available effort, quasi-static (pitch.h) */
+struct ts_report_unit {
+	const struct ts_vehicle *v;
+	double factor, effort_N, q_front_N, q_rear_N, mu_needed;
+};
+/** Load transfer of the traction unit of group @g of @t at @speed under @o
+ * into *@u (report_json.c). */
+void ts_report_unit_transfer(const struct ts_train *t, size_t g, const struct ts_phys_opts *o,
+			     double speed, struct ts_report_unit *u);
+
 #endif

@@ -1,0 +1,92 @@
+/* report_csv.c - the CSV tables trainsim writes: the driving course of a
+ * run (`run --csv`, `timetable --csv`, course.csv of an --out set). Every
+ * column's unit is in its name. */
+#include <math.h>
+
+#include "trainsim/report.h"
+#include "internal.h"
+
+void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
+{
+	ts_buf_printf(b, "t_s,s_m,v_kmh,a_mps2,regime,effort_kn,brake_kn,w_train_permille,"
+			 "w_gradient_permille,w_curve_permille,power_kw,energy_kwh\n");
+	for (size_t i = 0; i < r->ntrace; i++) {
+		const struct ts_trace_row *w = &r->trace[i];
+		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.6f,%s,%.4f,%.4f,%.5f,%.5f,%.5f,%.3f,%.6f\n",
+			      w->t_s, w->s_m, w->v_mps * 3.6, w->a_mps2, ts_regime_name(w->regime),
+			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
+			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
+			      w->energy_J / 3.6e6);
+	}
+}
+
+void ts_report_maxload_table_csv(struct ts_buf *b, const struct ts_maxload_table *t)
+{
+	ts_buf_printf(b, "gradient_permille,speed_kmh,max_trailing_mass_t,max_wagons,limited_by,"
+			 "effort_available_kn,resistance_kn\n");
+	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
+		const struct ts_maxload_cell *c = &t->cells[k];
+		ts_buf_printf(b, "%.10g,%.10g,", c->gradient_permille, c->speed_mps * 3.6);
+		if (c->hauls)
+			ts_buf_printf(b, "%.4f,%ld,%s,", c->res.mass_kg / 1000, c->res.wagons,
+				      ts_bind_name(c->res.limited_by));
+		else
+			ts_buf_printf(b, ",," TS_REPORT_NO_LOAD ",");
+		ts_buf_printf(b, "%.4f,%.4f\n", c->res.effort_N / 1000, c->res.resistance_N / 1000);
+	}
+}
+
+void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_table *t)
+{
+	ts_buf_printf(b, "speed_kmh,max_gradient_permille,limited_by,effort_available_kn,"
+			 "resistance_kn\n");
+	for (size_t k = 0; k < t->nspeeds; k++) {
+		const struct ts_maxgrade_cell *c = &t->cells[k];
+		if (c->found)
+			ts_buf_printf(b, "%.10g,%.6f,%s,%.4f,%.4f\n", c->speed_mps * 3.6,
+				      c->res.gradient_permille, ts_bind_name(c->res.limited_by),
+				      c->res.effort_N / 1000, c->res.resistance_N / 1000);
+		else
+			ts_buf_printf(b, "%.10g,,none,,\n", c->speed_mps * 3.6);
+	}
+}
+
+/* ---- the effort table (`forces --table`) ---- */
+
+/* ",%.4f" of @force_N in kN, or an empty field where the limit is unlimited */
+static void csv_kn(struct ts_buf *b, double force_N)
+{
+	if (isfinite(force_N))
+		ts_buf_printf(b, ",%.4f", force_N / 1000);
+	else
+		ts_buf_printf(b, ",");
+}
+
+void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const struct ts_phys_opts *o,
+			  double from_mps, double to_mps, double step_mps,
+			  const double *grads_permille, int ng)
+{
+	/* the columns of --json; an unlimited limit is an empty field */
+	ts_buf_printf(b, "speed_kmh,effort_tractive_kn,effort_power_kn,effort_motor_kn,"
+			 "effort_adhesion_kn,effort_available_kn");
+	for (int i = 0; i < ng; i++)
+		ts_buf_printf(b, ",resistance_%g_permille_kn", grads_permille[i]);
+	ts_buf_printf(b, "\n");
+	long n = lround((to_mps - from_mps) / step_mps);
+	for (long k = 0; k <= n; k++) {
+		double v = from_mps + (double)k * step_mps;
+		struct ts_forces f;
+		ts_phys_forces(t, o, v, 0, INFINITY, &f);
+		ts_buf_printf(b, "%.3f", v * 3.6);
+		csv_kn(b, f.effort.tractive_N);
+		csv_kn(b, f.effort.power_N);
+		csv_kn(b, f.effort.motor_N);
+		csv_kn(b, f.effort.adhesion_N);
+		csv_kn(b, f.effort.available_N);
+		for (int i = 0; i < ng; i++) {
+			ts_phys_forces(t, o, v, grads_permille[i], INFINITY, &f);
+			csv_kn(b, f.resistance_N);
+		}
+		ts_buf_printf(b, "\n");
+	}
+}
