@@ -1,8 +1,10 @@
 #!/bin/sh
 # golden_case.sh - one golden end-to-end case (see tests/run.sh for the
 # files a case holds and the rules), run by tests/run.sh, several at a time.
-#   tests/golden_case.sh BIN RUN NUMDIFF SCRATCH CASE_DIR
+#   tests/golden_case.sh BIN RUN NUMDIFF SCRATCH CASE_DIR [JSONPATH]
 # RUN is "valgrind" or empty; SCRATCH a fresh directory of the case's own;
+# NUMDIFF and JSONPATH the builds of tests/numdiff.c and tests/jsonpath.c
+# (without JSONPATH, a case with keys builds its own in SCRATCH);
 # TS_GOLDEN_LIMIT the seconds the cmd, and then the post, may take (120).
 # Prints nothing and exits 0 when the case passes; prints what failed and
 # exits 1 otherwise.
@@ -11,6 +13,7 @@ RUN=$2
 NUMDIFF=$3
 tmp=$4
 d=${5%/}
+JSONPATH=${6:-}
 LIMIT=${TS_GOLDEN_LIMIT:-120}
 name=$(basename "$d")
 fail() {
@@ -66,18 +69,29 @@ if [ $ok = 1 ] && [ -f "$d/stdout" ]; then
 	"$NUMDIFF" "$tmp/stdout" "$d/stdout" $tol 2>"$tmp/nd" || { ok=0; why=$(cat "$tmp/nd"); }
 fi
 if [ $ok = 1 ] && [ -f "$d/keys" ]; then
-	# one awk for the whole file: the output's first "KEY": VALUE of each
-	# key, then each line of keys against it
+	# the output's JSON flattened by tests/jsonpath.c, one value a line
+	# ("V PATH TEXT", "O PATH N", "A PATH N"), then each line of keys
+	# against it, its KEY a path (sections[1].energy_aux_kwh; a plain name
+	# is the top-level key)
+	if [ -z "$JSONPATH" ]; then
+		JSONPATH=$tmp/jsonpath
+		cc -O2 -o "$JSONPATH" tests/jsonpath.c 2>"$tmp/jp" || fail "tests/jsonpath.c does not build: $(head -n 3 "$tmp/jp")"
+	fi
+	if ! "$JSONPATH" "$tmp/stdout" >"$tmp/flat" 2>"$tmp/jp"; then
+		ok=0
+		why="keys: the output is not JSON: $(head -n 1 "$tmp/jp")"
+	fi
+fi
+if [ $ok = 1 ] && [ -f "$d/keys" ]; then
 	msg=$(awk '
 	FILENAME == ARGV[1] {
-		if (match($0, /^ *"[^"]*": /)) {
-			k = substr($0, 1, RLENGTH - 2)
-			sub(/^ *"/, "", k)
-			sub(/"$/, "", k)
-			v = substr($0, RLENGTH + 1)
-			sub(/,$/, "", v)
-			if (v != "" && !(k in got))
-				got[k] = v
+		t1 = index($0, "\t")
+		rest = substr($0, t1 + 1)
+		t2 = index(rest, "\t")
+		p = substr(rest, 1, t2 - 1)
+		if (!(p in kind)) {
+			kind[p] = substr($0, 1, t1 - 1)
+			got[p] = substr(rest, t2 + 1)
 		}
 		next
 	}
@@ -98,11 +112,29 @@ if [ $ok = 1 ] && [ -f "$d/keys" ]; then
 			print "keys: \047" key " " rest "\047 is not KEY WANT [ATOL]"
 			next
 		}
-		if (!(key in got)) {
-			print key " is missing, want " want (atol == "" ? "" : " +- " atol)
+		wants = want (atol == "" ? "" : " +- " atol)
+		if (!(key in kind)) {
+			# an index past the end of its array says so
+			why = ""
+			for (j = 1; j <= length(key); j++) {
+				if (substr(key, j, 1) != "[")
+					continue
+				a = substr(key, 1, j - 1)
+				ix = substr(key, j + 1)
+				sub(/[^0-9].*/, "", ix)
+				if (a in kind && kind[a] == "A" && ix != "" && ix + 0 >= got[a] + 0) {
+					why = ": " a " has " got[a] " elements"
+					break
+				}
+			}
+			print key " is missing" why ", want " wants
 			next
 		}
 		g = got[key]
+		if (kind[key] == "O")
+			g = "an object of " g " members"
+		else if (kind[key] == "A")
+			g = "an array of " g " elements"
 		if (want ~ /^"/ || want == "true" || want == "false" || want == "null") {
 			if (g != want)
 				print key " is " g ", want " want
@@ -114,14 +146,14 @@ if [ $ok = 1 ] && [ -f "$d/keys" ]; then
 			print "keys: \047" key " " rest "\047: WANT and ATOL must be numbers"
 			next
 		}
-		if (g !~ /^-?(0|[1-9][0-9]*)([.][0-9]+)?([eE][-+]?[0-9]+)?$/) {
-			print key " is " g ", not a number, want " want " +- " atol
+		if (kind[key] != "V" || g !~ /^-?(0|[1-9][0-9]*)([.][0-9]+)?([eE][-+]?[0-9]+)?$/) {
+			print key " is " g ", not a number, want " wants
 			next
 		}
 		dv = (g + 0) - (want + 0)
 		if (dv > atol + 0 || -dv > atol + 0)
-			print key " is " g ", want " want " +- " atol
-	}' "$tmp/stdout" "$d/keys")
+			print key " is " g ", want " wants
+	}' "$tmp/flat" "$d/keys")
 	[ -z "$msg" ] || { ok=0; why=$msg; }
 fi
 if [ $ok = 1 ] && [ -f "$d/post" ]; then

@@ -22,12 +22,15 @@
 #   stderr  the expected standard error, exactly (default: empty)
 #   stdout  the expected standard output, numbers within rtol 1e-6 (optional)
 #   tol     "RTOL ATOL" for the stdout comparison (optional)
-#   keys    lines "KEY WANT ATOL  # where WANT comes from": each "KEY": value
-#           of the JSON on stdout must be a JSON number within ATOL (default
+#   keys    lines "KEY WANT ATOL  # where WANT comes from": each KEY, a path
+#           into the JSON on stdout (read by tests/jsonpath.c: a plain name
+#           is a top-level key, sections[1].energy_aux_kwh a nested one,
+#           indices from 0), must name a JSON number within ATOL (default
 #           0) of WANT (a number), or equal WANT (a string, written with its
-#           quotes, or true, false, null); a missing key, a null, "nan",
-#           false or any other non-number against a numeric WANT fails, and
-#           so does a line that is not KEY WANT [ATOL]
+#           quotes, or true, false, null); a missing key or index, an
+#           output that is not JSON, a null, "nan", false, an object or any
+#           other non-number against a numeric WANT fails, and so does a
+#           line that is not KEY WANT [ATOL]
 #   why     where the expected numbers come from (for the reader; not run)
 #   post    a shell script run after the command, from the top, with
 #           TS_TMP (the case's scratch directory, also visible to cmd as
@@ -93,6 +96,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 cc -O2 -o "$tmp/numdiff" tests/numdiff.c -lm || { echo "0 passed, 1 failed"; exit 1; }
+cc -O2 -o "$tmp/jsonpath" tests/jsonpath.c || { echo "0 passed, 1 failed"; exit 1; }
 
 # how a run under `timeout` ended, for the report; empty when it exited
 # by itself: ended RC SECONDS LIMIT [NOTE]
@@ -166,9 +170,9 @@ for d in "$GOLDEN"/*/; do
 	[ -d "$d" ] && printf '%s\n' "$d"
 done | xargs -P "$jobs" -I CASE sh -c '
 	d=$1; n=$(basename "$d"); mkdir -p "$5/cases/$n"
-	TS_GOLDEN_LIMIT=$6 sh tests/golden_case.sh "$2" "$3" "$4" "$5/cases/$n" "$d" \
+	TS_GOLDEN_LIMIT=$6 sh tests/golden_case.sh "$2" "$3" "$4" "$5/cases/$n" "$d" "$7" \
 		>"$5/cases/$n.report" 2>&1
-	echo $? >"$5/cases/$n.rc"' sh CASE "$BIN" "$RUN" "$tmp/numdiff" "$tmp" "$GOLDEN_LIMIT"
+	echo $? >"$5/cases/$n.rc"' sh CASE "$BIN" "$RUN" "$tmp/numdiff" "$tmp" "$GOLDEN_LIMIT" "$tmp/jsonpath"
 gp=0
 gf=0
 for d in "$GOLDEN"/*/; do

@@ -95,14 +95,14 @@ check "nothing fails there" [ "$(grep -c '^FAIL' "$tmp/pass/out")" = 0 ]
 
 # make test's closing lines (tests/summary.awk): both runs added up, each
 # kind apart; 140 + 3 assertions passed, 16 + 0 failed, 3 + 3 cases passed,
-# 13 + 0 failed, 1 fuzz target each, 144 + 6 in all and 30 failed; a log
+# 18 + 0 failed, 1 fuzz target each, 144 + 6 in all and 35 failed; a log
 # without its count fails
 awk -f tests/summary.awk "$tmp/out" "$tmp/pass/out" >"$tmp/sum"
 rc=$?
 printf '%s\n' "# make test, plain and under the sanitizers:" \
-	"# assertions: 143 passed, 16 failed" "# golden cases: 6 passed, 13 failed" \
+	"# assertions: 143 passed, 16 failed" "# golden cases: 6 passed, 18 failed" \
 	"# fuzz targets: 1 passed, 1 failed" "# runner checks: 0 passed, 0 failed" \
-	"150 passed, 30 failed" >"$tmp/sum_want"
+	"150 passed, 35 failed" >"$tmp/sum_want"
 check "tests/summary.awk adds both logs up, each kind apart" cmp -s "$tmp/sum" "$tmp/sum_want"
 check "tests/summary.awk fails when tests failed (got $rc)" [ "$rc" = 1 ]
 sed '$d' "$tmp/pass/out" >"$tmp/pass/cut"
