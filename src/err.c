@@ -141,6 +141,11 @@ const char *ts_err_clip(const char *text, char *buf, size_t n)
 	return buf;
 }
 
+/* the checks of the callers' formats (include/trainsim/status.h) pass
+ * through: fmt is a printf format for ap */
+static enum ts_status vset(struct ts_err *e, enum ts_status st, const char *file, int line,
+			   int col, const char *fmt, va_list ap) __attribute__((format(printf, 6, 0)));
+
 static enum ts_status vset(struct ts_err *e, enum ts_status st, const char *file, int line,
 			   int col, const char *fmt, va_list ap)
 {
