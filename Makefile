@@ -4,7 +4,8 @@
 #   make test       every test, plainly and under ASan/UBSan; ends with "N passed, N failed"
 #   make bench      benchmarks (not part of the tests)
 #   make mutants    plant small bugs one at a time; report which tests catch each
-#   make deps       install the Debian packages the build needs (as root)
+#   make deps       install the Debian packages building and running need (as root)
+#   make test-deps  those and the test tools (valgrind, clang's libFuzzer, perl, python3)
 #   make SANITIZE=address,undefined test   the same tests under ASan/UBSan in build/san/
 
 CC      ?= cc
@@ -41,14 +42,23 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 BENCH_SRC := $(wildcard bench/*.c)
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 
-DEB_PKGS := libsundials-dev libnlopt-dev libyaml-dev libcairo2-dev libfontconfig-dev pkg-config \
-            valgrind clang libclang-rt-14-dev
+# Debian packages: what `make`, `make run` and `make bench` need (a C
+# compiler and the libraries above, each with its runtime), and what the
+# tests add: valgrind (the golden cases under it), clang with libFuzzer
+# (the fuzz targets), perl (tests/kill_mid_write.pl), python3
+# (tools/mutants.py, tools/readme_outputs.py).
+DEB_RUN_PKGS  := gcc libc6-dev pkg-config libsundials-dev libnlopt-dev libyaml-dev libcairo2-dev \
+                 libfontconfig-dev
+DEB_TEST_PKGS := valgrind clang libclang-rt-14-dev perl python3
 
-.PHONY: all deps run test tests-bin bench mutants clean
+.PHONY: all deps test-deps run test tests-bin bench mutants clean
 all: $(BUILD)/libtrainsim.a $(BUILD)/trainsim
 
 deps:
-	@sh tools/deps.sh $(DEB_PKGS)
+	@sh tools/deps.sh $(DEB_RUN_PKGS)
+
+test-deps:
+	@sh tools/deps.sh $(DEB_RUN_PKGS) $(DEB_TEST_PKGS)
 
 $(BUILD)/obj/%.o: src/%.c | $(BUILD)/obj
 	$(CC) $(ALL_CFLAGS) -Iinclude -Isrc $(SUNDIALS_CFLAGS) $(PKG_CFLAGS) -c $< -o $@
@@ -95,7 +105,7 @@ run: deps
 # last "N passed, N failed".  With SANITIZE=... it runs only the sanitizer
 # build of the tests.
 SAN_DEFAULT := address,undefined
-test: deps
+test: test-deps
 	@$(MAKE) --no-print-directory all $(UNIT_BIN)
 ifeq ($(SANITIZE),)
 	@$(MAKE) --no-print-directory fuzz-build
@@ -120,7 +130,7 @@ bench: deps
 
 # make mutants: plant each small bug of tests/mutants/list.txt in a scratch
 # copy, one at a time, and report which tests catch it (not part of make test)
-mutants: deps
+mutants: test-deps
 	python3 tools/mutants.py
 
 clean:
