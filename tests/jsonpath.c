@@ -1,16 +1,19 @@
-/* jsonpath.c - flatten one JSON text into one line per value, named by its
- * path, for the golden cases' keys (tests/golden_case.sh): strict RFC 8259,
- * each scalar as written, each object and array with its member count.
- * Usage: jsonpath FILE.  A path is the object keys joined by "." and array
- * indices as "[I]" from 0 (sections[1].energy_aux_kwh; a top-level key is
- * its plain name); the root has the empty path.  Each line is tab-separated:
+/* jsonpath.c - flatten one JSON text (strict RFC 8259) into one line per
+ * value named by its path, for the golden cases' keys (tests/golden_case.sh).
+ * Usage: jsonpath FILE; built by tests/run.sh as numdiff.c is. */
+
+/* A path is the object keys joined by "." and the array indices as "[I]"
+ * from 0 (sections[1].energy_aux_kwh; a top-level key is its plain name,
+ * each key as written between its quotes); the root has the empty path.
+ * Each line is tab-separated (JSON text holds no raw tab):
  *   V PATH TEXT   a string (with its quotes and escapes), number, true,
  *                 false or null, its text exactly as in the input
  *   O PATH N      an object of N members
  *   A PATH N      an array of N elements
- * in the input's order, a container after its members.  Exit 0; a FILE of
- * white space alone prints nothing; a FILE that is not one JSON text prints
- * "LINE:COL: what is wrong" on stderr and exits 1 (2: a usage or read error). */
+ * in the input's order, each container after its members.  Exit 0; a FILE
+ * of white space alone prints nothing; a FILE that is not one JSON text
+ * prints "LINE:COL: what is wrong" on stderr and exits 1 (2: a usage or
+ * read error). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,7 +69,7 @@ static void emit(const struct reader *r, char kind, const char *text, size_t len
 	printf("%c\t%s\t%.*s\n", kind, r->path ? r->path : "", (int)len, text);
 }
 
-/* a string at r->i (its opening quote); its raw text is s[start, r->i) */
+/* the string whose opening quote is at r->i; r->i ends past its closing one */
 static int read_string(struct reader *r)
 {
 	r->i++;
@@ -291,5 +294,9 @@ int main(int argc, char **argv)
 	}
 	free((char *)r.s);
 	free(r.path);
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		fprintf(stderr, "jsonpath: cannot write the output\n");
+		return 2;
+	}
 	return r.err ? 1 : 0;
 }

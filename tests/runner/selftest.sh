@@ -6,7 +6,8 @@
 # tests/runner/unit/ (shell scripts, and check_fixture.c built on the real
 # tests/unit/check.h), a stand-in CLI (tests/runner/trainsim), a source
 # list with one test that was never built, and two stand-in fuzz targets
-# (tests/runner/fuzz/); the golden cases are those of tests/runner/golden/.  tests/run.sh runs there with TS_TIMEOUT=2 (the
+# (tests/runner/fuzz/); the golden cases are those of tests/runner/golden/
+# (their nested JSON in tests/runner/json/).  tests/run.sh runs there with TS_TIMEOUT=2 (the
 # hangs cost 2 s each), and its output must be tests/runner/expected line
 # for line, with the closing counts that file gives.  A second tree of
 # passing tests alone must pass, and tests/summary.awk (make test's closing
