@@ -6,7 +6,8 @@
 # tests/runner/unit/ (shell scripts, and check_fixture.c built on the real
 # tests/unit/check.h), a stand-in CLI (tests/runner/trainsim), a source
 # list with one test that was never built, and two stand-in fuzz targets
-# (tests/runner/fuzz/); the golden cases are those of tests/runner/golden/.  tests/run.sh runs there with TS_TIMEOUT=2 (the
+# (tests/runner/fuzz/); the golden cases are those of tests/runner/golden/
+# (their nested JSON in tests/runner/json/).  tests/run.sh runs there with TS_TIMEOUT=2 (the
 # hangs cost 2 s each), and its output must be tests/runner/expected line
 # for line, with the closing counts that file gives.  A second tree of
 # passing tests alone must pass, and tests/summary.awk (make test's closing
@@ -95,14 +96,14 @@ check "nothing fails there" [ "$(grep -c '^FAIL' "$tmp/pass/out")" = 0 ]
 
 # make test's closing lines (tests/summary.awk): both runs added up, each
 # kind apart; 140 + 3 assertions passed, 16 + 0 failed, 3 + 3 cases passed,
-# 13 + 0 failed, 1 fuzz target each, 144 + 6 in all and 30 failed; a log
+# 18 + 0 failed, 1 fuzz target each, 144 + 6 in all and 35 failed; a log
 # without its count fails
 awk -f tests/summary.awk "$tmp/out" "$tmp/pass/out" >"$tmp/sum"
 rc=$?
 printf '%s\n' "# make test, plain and under the sanitizers:" \
-	"# assertions: 143 passed, 16 failed" "# golden cases: 6 passed, 13 failed" \
+	"# assertions: 143 passed, 16 failed" "# golden cases: 6 passed, 18 failed" \
 	"# fuzz targets: 1 passed, 1 failed" "# runner checks: 0 passed, 0 failed" \
-	"150 passed, 30 failed" >"$tmp/sum_want"
+	"150 passed, 35 failed" >"$tmp/sum_want"
 check "tests/summary.awk adds both logs up, each kind apart" cmp -s "$tmp/sum" "$tmp/sum_want"
 check "tests/summary.awk fails when tests failed (got $rc)" [ "$rc" = 1 ]
 sed '$d' "$tmp/pass/out" >"$tmp/pass/cut"
