@@ -576,11 +576,12 @@ int main(void)
 	 * 200 kN against 2000 + 40 v + 8 v^2 N (m_eff = 105 t, closed form) to where,
 	 * braking at 0.5 m/s2, it falls below: 20 000 - 24^2/(2 * 0.5) = 19 424 m */
 	{
-		struct ts_route *rt;
+		struct ts_route *rt = NULL;
 		struct ts_stock *stk = ts_stock_open("tests/data/stock");
-		struct ts_train *t;
-		struct ts_sim *sim;
+		struct ts_train *t = NULL;
+		struct ts_sim *sim = NULL;
 		struct ts_sim_result res;
+		memset(&res, 0, sizeof res);
 		struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 		so.record = 1;
 		so.mass_model = TS_MASS_POINT;
