@@ -161,7 +161,7 @@ const char *ts_err_clip(const char *text, char *buf, size_t n);
  * (starting resistance, gradient and curve W kN, a m/s2 of acceleration
  * A kN), has F kN" (@needs, @has: the verbs, "needs"/"has" or
  * "need"/"have"); without an acceleration (@A 0) the shorter form.  The
- * forces in N; their decimals tell @W + @A and @F apart (sim.c). */
+ * forces in N; their decimals tell @W + @A and @F apart (sim_force.c). */
 void ts_start_phrase(char *buf, size_t n, const char *needs, const char *has, double W_N,
 		     double a_mps2, double A_N, double F_N);
 
@@ -169,7 +169,7 @@ void ts_start_phrase(char *buf, size_t n, const char *needs, const char *has, do
  * has F kN" (@needs, @has: the verbs; @what: "" or " of braking"), in as
  * many decimals as tell them apart (ts_kn_digits); where even 1 N does
  * not, the difference follows ("..., 0.083 N short"), and within 1 mN the
- * phrase says there is no margin instead of two equal figures (sim.c). */
+ * phrase says there is no margin instead of two equal figures (sim_force.c). */
 void ts_force_phrase(char *buf, size_t n, const char *needs, const char *what, const char *has,
 		     double W_N, double F_N);
 
