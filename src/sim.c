@@ -311,8 +311,8 @@ enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_dr
 	out->energy_braking_J = sr.y[Y_BRAKE];
 	out->energy_regen_J = s->regen_eff * sr.y[Y_ELEC];
 	out->energy_aux_J = s->train->aux_power_W * sr.t;
-	out->energy_input_J = out->energy_wheel_J / s->efficiency + out->energy_aux_J -
-			      out->energy_regen_J;
+	out->energy_input_J = sim_input_energy(s, out->energy_wheel_J, out->energy_aux_J,
+					       out->energy_regen_J);
 	ts_sim_result_release(&sr.r);
 	if (sr.st)
 		*e = sr.e;
@@ -549,7 +549,9 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		a->departure_s = g.t;
 		if (i == 0)
 			a->arrival_s = 0;
-		append_rows(&g, &sr->r, g.t, sim_input_energy(&g, g.y, g.t));
+		append_rows(&g, &sr->r, g.t,
+			    sim_input_energy(s, g.y[Y_TRAC], s->train->aux_power_W * g.t,
+					     s->regen_eff * g.y[Y_ELEC]));
 		if (sr->failed_alloc)
 			g.failed_alloc = 1;
 		merge_stats(r, &sr->r, i);
@@ -581,8 +583,8 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		b->departure_s = g.t;
 		double dwell = i + 2 < rt->nstops ? rt->stops[i + 1].dwell_s : 0;
 		sec->energy_aux_J = s->train->aux_power_W * (sec->running_time_s + dwell);
-		sec->energy_input_J = sec->energy_wheel_J / s->efficiency + sec->energy_aux_J -
-				      sec->energy_regen_J;
+		sec->energy_input_J = sim_input_energy(s, sec->energy_wheel_J, sec->energy_aux_J,
+						       sec->energy_regen_J);
 		if (dwell > 0) {
 			sim_lock_at(s, g.y[Y_S], 1);
 			sim_record(&g, TS_REG_DWELL, g.t);
@@ -603,7 +605,7 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	r->energy_electric_brake_J = g.y[Y_ELEC];
 	r->energy_regen_J = s->regen_eff * g.y[Y_ELEC];
 	r->energy_aux_J = s->train->aux_power_W * r->run_time_s;
-	r->energy_input_J = r->energy_wheel_J / s->efficiency + r->energy_aux_J - r->energy_regen_J;
+	r->energy_input_J = sim_input_energy(s, r->energy_wheel_J, r->energy_aux_J, r->energy_regen_J);
 	r->energy_resistance_J = g.y[Y_RES];
 	r->energy_gradient_J = g.y[Y_GRAD];
 	r->energy_potential_J = pot;

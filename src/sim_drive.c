@@ -119,11 +119,11 @@ int sim_roots(double t, const double *y, double *g, void *data)
 	return 0;
 }
 
-double sim_input_energy(const struct run *u, const double *y, double t_aux)
+/* A stretch's input energy: its wheel energy @wheel_J through the traction
+ * efficiency, plus its auxiliaries' @aux_J, less the @regen_J fed back (J). */
+double sim_input_energy(const struct ts_sim *s, double wheel_J, double aux_J, double regen_J)
 {
-	const struct ts_sim *s = u->s;
-	return y[Y_TRAC] / s->efficiency + s->train->aux_power_W * t_aux -
-	       s->regen_eff * y[Y_ELEC];
+	return wheel_J / s->efficiency + aux_J - regen_J;
 }
 
 void sim_record(struct run *u, enum ts_regime reg, double t_aux)
@@ -167,7 +167,8 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 	row->w_gradient_permille = f.w_grad;
 	row->w_curve_permille = f.w_line;
 	row->power_W = (f.F - f.Fb) * v;
-	row->energy_J = sim_input_energy(u, u->y, t_aux);
+	row->energy_J = sim_input_energy(s, u->y[Y_TRAC], s->train->aux_power_W * t_aux,
+					 s->regen_eff * u->y[Y_ELEC]);
 }
 
 /* A lowest point of the speed while the minimum-speed rule is armed: a

@@ -198,8 +198,8 @@ const struct bcurve *sim_curve_ahead(const struct ts_sim *s, double x);
 int sim_rhs(double t, const double *y, double *dy, void *data);
 /** The root functions for CVODE (ts_ode_roots_fn); @data is the ts_sim. */
 int sim_roots(double t, const double *y, double *g, void *data);
-/** The input energy of state @y with @t_aux s of auxiliary load (J). */
-double sim_input_energy(const struct run *u, const double *y, double t_aux);
+/** A stretch's input energy from its wheel, auxiliary and regenerated energy (J). */
+double sim_input_energy(const struct ts_sim *s, double wheel_J, double aux_J, double regen_J);
 /** A row of the driving course at the run's state, in regime @reg. */
 void sim_record(struct run *u, enum ts_regime reg, double t_aux);
 /** Section @i, from standstill at stop @i to standstill at stop @i + 1. */
