@@ -459,42 +459,13 @@ static double in_force_length(const struct ts_sim *s, double *cmax)
 	return len;
 }
 
-enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
-				struct ts_sim_result *r, struct ts_err *e)
+/* The sections of a run into @runs, in contiguous chunks of about equal
+ * length, one a thread; their right-hand side evaluations into @r. */
+static void run_sections(struct ts_sim *s, const struct ts_drive *drives, struct section_run *runs,
+			 double v0, int moved, struct ts_sim_result *r)
 {
-	memset(r, 0, sizeof *r);
 	const struct ts_route *rt = s->route;
-	r->diesel = 0;
-	for (size_t i = 0; i < s->train->ngroups; i++)
-		if (s->train->groups[i].v->has_traction && s->train->groups[i].v->diesel)
-			r->diesel = 1;
-	if (rt->nstops < 2)
-		return ts_err_set(e, TS_ERR_INPUT, "route '%s' has no section between two stops",
-				  rt->name);
 	size_t nsec = rt->nstops - 1;
-	r->nstops = rt->nstops;
-	r->nsections = nsec;
-	r->stops = calloc(rt->nstops, sizeof *r->stops);
-	r->sections = calloc(rt->nstops, sizeof *r->sections);
-	struct section_run *runs = calloc(nsec, sizeof *runs);
-	if (!r->stops || !r->sections || !runs) {
-		free(runs);
-		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	}
-	r->min_speed_low_mps = r->lowest_speed_mps = r->crest_speed_mps = INFINITY;
-	r->min_speed_short.short_N = -INFINITY;
-	double cmax;
-	r->min_speed_in_force_m = in_force_length(s, &cmax);
-	if (s->o.min_speed_mps > 0 && !(r->min_speed_in_force_m > 0))
-		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
-			 "the minimum speed of %.1f km/h never comes into force: between the first "
-			 "and the last stop the ceiling (the speed limits under the train, and its "
-			 "maximum of %.1f km/h) is at most %.1f km/h", s->o.min_speed_mps * 3.6,
-			 s->train->max_speed_mps * 3.6, cmax * 3.6);
-	double v0 = s->o.entry_speed_mps > 0 ? s->o.entry_speed_mps : 0;
-	int moved = v0 > 0;
-
-	/* the sections in contiguous chunks of about equal length, one a thread */
 	int nt = run_threads(s);
 	while (s->nworkers < nt - 1) {
 		struct ts_err we;
@@ -534,6 +505,86 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	r->rhs_evals = 0;
 	for (int k = 0; k < nt; k++)
 		r->rhs_evals += ch[k].s->rhs_evals;
+}
+
+/* The whole run's figures from the merged sections (@g: the run at its end,
+ * @pot: the potential energy, @st: how it ended), its warnings and ceiling. */
+static void run_totals(const struct ts_sim *s, struct ts_sim_result *r, struct run *g, double pot,
+		       enum ts_status st)
+{
+	const struct ts_route *rt = s->route;
+	r->run_time_s = r->stops[rt->nstops - 1].arrival_s;
+	if (st)
+		r->run_time_s = g->t;
+	r->distance_m = g->y[Y_S] - rt->stops[0].at_m;
+	r->energy_wheel_J = g->y[Y_TRAC];
+	r->energy_braking_J = g->y[Y_BRAKE];
+	r->energy_electric_brake_J = g->y[Y_ELEC];
+	r->energy_regen_J = s->regen_eff * g->y[Y_ELEC];
+	r->energy_aux_J = s->train->aux_power_W * r->run_time_s;
+	r->energy_input_J = sim_input_energy(s, r->energy_wheel_J, r->energy_aux_J, r->energy_regen_J);
+	r->energy_resistance_J = g->y[Y_RES];
+	r->energy_gradient_J = g->y[Y_GRAD];
+	r->energy_potential_J = pot;
+	r->energy_kinetic_J = 0.5 * s->meff_kg * g->y[Y_V] * g->y[Y_V];
+	if (r->brake_capped_m > 0 && r->nwarnings < TS_SIM_MAX_WARNINGS)
+		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
+			 "service braking at %.3g m/s2 needs more than the braking force of %.0f kN "
+			 "on descents, first from %.3f km on %.1f permille, over %.0f m in all: "
+			 "the train braked there with the force alone, down to %.3f m/s2 (at %.3f "
+			 "km on %.1f permille), and so began braking earlier",
+			 s->decel_mps2, s->brake_force_N / 1000, r->brake_capped_at_m / 1000,
+			 r->brake_capped_gradient_permille, r->brake_capped_m,
+			 r->brake_capped_decel_mps2, r->brake_capped_decel_at_m / 1000,
+			 r->brake_capped_decel_gradient_permille);
+	if (s->o.record && s->tk.ceiling.n) {
+		/* the ceiling with the course, so a picture draws what this run obeyed */
+		const struct ts_profile *c = &s->tk.ceiling;
+		r->ceiling = malloc(c->n * sizeof *r->ceiling);
+		if (!r->ceiling)
+			g->failed_alloc = 1;
+		for (size_t k = 0; r->ceiling && k < c->n; k++)
+			r->ceiling[k] = (struct ts_ceiling_piece){c->x[k], c->val[k]};
+		r->nceiling = r->ceiling ? c->n : 0;
+	}
+}
+
+enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
+				struct ts_sim_result *r, struct ts_err *e)
+{
+	memset(r, 0, sizeof *r);
+	const struct ts_route *rt = s->route;
+	r->diesel = 0;
+	for (size_t i = 0; i < s->train->ngroups; i++)
+		if (s->train->groups[i].v->has_traction && s->train->groups[i].v->diesel)
+			r->diesel = 1;
+	if (rt->nstops < 2)
+		return ts_err_set(e, TS_ERR_INPUT, "route '%s' has no section between two stops",
+				  rt->name);
+	size_t nsec = rt->nstops - 1;
+	r->nstops = rt->nstops;
+	r->nsections = nsec;
+	r->stops = calloc(rt->nstops, sizeof *r->stops);
+	r->sections = calloc(rt->nstops, sizeof *r->sections);
+	struct section_run *runs = calloc(nsec, sizeof *runs);
+	if (!r->stops || !r->sections || !runs) {
+		free(runs);
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	}
+	r->min_speed_low_mps = r->lowest_speed_mps = r->crest_speed_mps = INFINITY;
+	r->min_speed_short.short_N = -INFINITY;
+	double cmax;
+	r->min_speed_in_force_m = in_force_length(s, &cmax);
+	if (s->o.min_speed_mps > 0 && !(r->min_speed_in_force_m > 0))
+		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
+			 "the minimum speed of %.1f km/h never comes into force: between the first "
+			 "and the last stop the ceiling (the speed limits under the train, and its "
+			 "maximum of %.1f km/h) is at most %.1f km/h", s->o.min_speed_mps * 3.6,
+			 s->train->max_speed_mps * 3.6, cmax * 3.6);
+	double v0 = s->o.entry_speed_mps > 0 ? s->o.entry_speed_mps : 0;
+	int moved = v0 > 0;
+
+	run_sections(s, drives, runs, v0, moved, r);
 
 	/* the sections in order, up to the first that fails */
 	struct run g = {s, r, 0, {0}, 0, 0, moved};
@@ -596,40 +647,7 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	for (size_t i = 0; i < nsec; i++)
 		ts_sim_result_release(&runs[i].r);
 	free(runs);
-	r->run_time_s = r->stops[rt->nstops - 1].arrival_s;
-	if (st)
-		r->run_time_s = g.t;
-	r->distance_m = g.y[Y_S] - rt->stops[0].at_m;
-	r->energy_wheel_J = g.y[Y_TRAC];
-	r->energy_braking_J = g.y[Y_BRAKE];
-	r->energy_electric_brake_J = g.y[Y_ELEC];
-	r->energy_regen_J = s->regen_eff * g.y[Y_ELEC];
-	r->energy_aux_J = s->train->aux_power_W * r->run_time_s;
-	r->energy_input_J = sim_input_energy(s, r->energy_wheel_J, r->energy_aux_J, r->energy_regen_J);
-	r->energy_resistance_J = g.y[Y_RES];
-	r->energy_gradient_J = g.y[Y_GRAD];
-	r->energy_potential_J = pot;
-	r->energy_kinetic_J = 0.5 * s->meff_kg * g.y[Y_V] * g.y[Y_V];
-	if (r->brake_capped_m > 0 && r->nwarnings < TS_SIM_MAX_WARNINGS)
-		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
-			 "service braking at %.3g m/s2 needs more than the braking force of %.0f kN "
-			 "on descents, first from %.3f km on %.1f permille, over %.0f m in all: "
-			 "the train braked there with the force alone, down to %.3f m/s2 (at %.3f "
-			 "km on %.1f permille), and so began braking earlier",
-			 s->decel_mps2, s->brake_force_N / 1000, r->brake_capped_at_m / 1000,
-			 r->brake_capped_gradient_permille, r->brake_capped_m,
-			 r->brake_capped_decel_mps2, r->brake_capped_decel_at_m / 1000,
-			 r->brake_capped_decel_gradient_permille);
-	if (s->o.record && s->tk.ceiling.n) {
-		/* the ceiling with the course, so a picture draws what this run obeyed */
-		const struct ts_profile *c = &s->tk.ceiling;
-		r->ceiling = malloc(c->n * sizeof *r->ceiling);
-		if (!r->ceiling)
-			g.failed_alloc = 1;
-		for (size_t k = 0; r->ceiling && k < c->n; k++)
-			r->ceiling[k] = (struct ts_ceiling_piece){c->x[k], c->val[k]};
-		r->nceiling = r->ceiling ? c->n : 0;
-	}
+	run_totals(s, r, &g, pot, st);
 	if (g.failed_alloc && !st)
 		st = ts_err_set(e, TS_ERR_NOMEM, "out of memory while recording the driving course");
 	return st;

@@ -848,6 +848,157 @@ static enum ts_status check_short(struct run *u, int crossing, double t_run0, st
 			  sf.w_grad, m.u * 3.6, needs, v * 3.6);
 }
 
+/* The section loop's state across CVODE's returns. */
+struct loop {
+	int fresh;      /* CVODE must be re-initialised before its next step */
+	int plain;      /* the last return was an event alone */
+	int recoveries; /* restarts after roots that stay at zero */
+};
+
+/* One return of CVODE in section @i (begun at time @t0): the step, its work
+ * integrals, and what its roots say.  *@again: the loop steps on at once;
+ * *@at_end: the section's end is reached; else the regime is chosen anew. */
+static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_run0,
+				   struct loop *lp, int *again, int *at_end, struct ts_err *e)
+{
+	struct ts_sim *s = u->s;
+	const struct ts_route *rt = s->route;
+	enum ts_status st;
+	if (lp->fresh && (st = reinit(u, e)))
+		return st;
+	lp->fresh = 0;
+	if (s->creep && sim_creep_margin(s, u->y[Y_S]) <= 0)
+		return creep_stall(u, t_run0, e);
+	double tret;
+	enum ts_ode_stop stop;
+	st = ts_ode_step(s->ode, u->t + MAX_SEGMENT_TIME_S, TS_ODE_ONE_STEP, &tret, &stop, NULL);
+	if (!st && stop == TS_ODE_CLOSE_ROOTS) {
+		if (lp->recoveries++ < 100) {
+			/* a root function that stays at zero: restart here, where
+			 * CVODE leaves a function that starts at zero inactive */
+			lp->fresh = 1;
+			*again = 1;
+			return TS_OK;
+		}
+		st = TS_ERR_SOLVER;
+	}
+	if (st) {
+		char where[32];
+		sim_km(where, sizeof where, u->y[Y_S]);
+		return ts_err_set(e, st, "CVODE failed at %s: %s", where, ts_ode_why(s->ode));
+	}
+	double t_last = u->t, y_last[NYC] = {u->y[Y_S], u->y[Y_V]};
+	u->t = tret;
+	sim_cv_fetch(s, u->y);
+	if (tret > t_last)
+		quadrature(s, t_last, tret, y_last, u->y);
+	if (s->reg == TS_REG_BRAKE && s->cap_decel)
+		note_capped(u, y_last[Y_S]);
+	u->r->steps++;
+	if (u->t - t0 > MAX_SEGMENT_TIME_S || u->r->steps > MAX_STEPS_PER_RUN) {
+		char where[32];
+		sim_km(where, sizeof where, u->y[Y_S]);
+		return ts_err_set(e, TS_ERR_PHYSICS,
+				  "train makes no progress at %s (%.3f km/h after %.0f s)",
+				  where, u->y[Y_V] * 3.6, u->t - t0);
+	}
+	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
+		/* the event root missed (a root function too small for
+		 * CVODE's sign test): the course would leave its section */
+		char where[32], at[32];
+		sim_km(where, sizeof where, u->y[Y_S]);
+		sim_km(at, sizeof at, s->next_x);
+		return ts_err_set(e, TS_ERR_SOLVER, "CVODE stepped past the event at %s "
+				  "without finding it (to %s)", at, where);
+	}
+	if (stop != TS_ODE_AT_ROOT) {
+		if ((st = check_short(u, 0, t_run0, e)))
+			return st;
+		sim_record(u, s->reg, u->t - t_run0);
+		*again = 1;
+		return TS_OK;
+	}
+	int info[NG] = {0};
+	ts_ode_roots_found(s->ode, info);
+	if (s->reg == TS_REG_BRAKE && info[G_1])
+		*at_end = 1; /* speed 0: at the stop */
+	if (s->reg == TS_REG_ACCEL && (info[G_MIN] || info[G_ACC] || info[G_MINF]) &&
+	    !info[G_EVENT] && !info[G_1] && !info[G_2] && !info[G_3] &&
+	    !info[G_CREEP] && !info[G_KINK]) {
+		/* the minimum speed crossed, or a lowest point of the speed:
+		 * the right-hand side is unchanged, so CVODE goes on */
+		if (info[G_ACC] > 0 && u->y[Y_V] < u->r->crest_speed_mps) {
+			u->r->crest_speed_mps = u->y[Y_V];
+			u->r->crest_at_m = u->y[Y_S];
+		}
+		if (info[G_ACC] > 0 || info[G_MIN] < 0)
+			note_low(u);
+		if (info[G_MIN] && info[G_MIN] > 0) {
+			s->armed = s->mforce;
+		} else if (info[G_MIN] && s->armed && !s->o.min_speed_measure) {
+			struct shortfall sf;
+			fail_here(u, &u->r->below_min_speed, u->y[Y_V], t_run0, &sf);
+			char needs[200];
+			ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
+			return ts_err_set(e, TS_ERR_PHYSICS,
+					  "train falls below the minimum speed of %.1f km/h at "
+					  "%s on %.1f permille: %s", s->o.min_speed_mps * 3.6,
+					  sf.where, sf.w_grad, needs);
+		}
+		/* below V (a fall through it, or F(V) falling short of
+		 * W(x, V) on the way up): the rule's other half */
+		if ((st = check_short(u, info[G_MINF] != 0, t_run0, e)))
+			return st;
+		sim_record(u, s->reg, u->t - t_run0);
+		*again = 1;
+		return TS_OK;
+	}
+	if (info[G_CREEP] && s->creep)
+		return creep_stall(u, t_run0, e);
+	if (info[G_3] > 0 && s->reg == TS_REG_ACCEL) {
+		/* past the stall speed after a start: G_CREEP off, by the
+		 * restart below or here */
+		info[G_3] = 0;
+		if (!info[G_EVENT] && !info[G_1] && !info[G_2]) {
+			lp->fresh = 1;
+			sim_record(u, s->reg, u->t - t_run0);
+			*again = 1;
+			return TS_OK;
+		}
+	}
+	if (info[G_3] && s->reg == TS_REG_COAST) {
+		char where[32], stopname[80];
+		sim_km(where, sizeof where, u->y[Y_S]);
+		snprintf(stopname, sizeof stopname, "%s", rt->stops[i + 1].name);
+		note_failure(u, &u->r->stalled, u->y[Y_S], 0, 0, 0);
+		return ts_err_set(e, TS_ERR_PHYSICS,
+				  "coasting from %.3f km, the train stops at %s, short of "
+				  "stop '%s'", s->coast_x / 1000, where, stopname);
+	}
+	if (info[G_3]) {
+		struct shortfall sf;
+		char needs[200];
+		fail_here(u, &u->r->stalled, u->y[Y_V], t_run0, &sf);
+		ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
+		return ts_err_set(e, TS_ERR_PHYSICS, "train stalls at %s on %.1f permille: %s",
+				  sf.where, sf.w_grad, needs);
+	}
+	if (info[G_EVENT] && !*at_end) {
+		*at_end = s->next_x >= s->seg_end;
+		u->y[Y_S] = s->next_x;
+	}
+	/* a restart at every event that changes the right-hand side,
+	 * kinks of the strip model included: carried across a kink, the
+	 * multistep history misjudges the local error (the energy balance
+	 * of long runs drifts to 1e-5).  An event that changes only a
+	 * root function (a speed limit) keeps CVODE going (sim_run_section). */
+	lp->fresh = 1;
+	if (info[G_EVENT] && !info[G_1] && !info[G_2] && !info[G_3] &&
+	    !info[G_CREEP] && !info[G_KINK] && !*at_end)
+		lp->plain = 1;
+	return TS_OK;
+}
+
 /* One section from standstill at stop @i to standstill at stop @i + 1. */
 enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts_err *e)
 {
@@ -864,9 +1015,7 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 	if (st || (st = check_short(u, 0, t_run0, e)))
 		return st;
 	sim_record(u, s->reg, u->t - t_run0);
-	int fresh = 1; /* CVODE must be re-initialised before its next step */
-	int plain = 0; /* the last return was an event alone */
-	int recoveries = 0;
+	struct loop lp = {1, 0, 0};
 	for (;;) {
 		int at_end = 0, hint = -1;
 		if (s->reg == TS_REG_HOLD || (s->reg == TS_REG_BRAKE && !s->force_brake)) {
@@ -888,138 +1037,13 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 				u->y[Y_S] = s->next_x;
 				at_end = s->next_x >= s->seg_end;
 			}
-			fresh = 1;
+			lp.fresh = 1;
 		} else {
-			if (fresh && (st = reinit(u, e)))
+			int again = 0;
+			if ((st = cvode_return(u, i, t0, t_run0, &lp, &again, &at_end, e)))
 				return st;
-			fresh = 0;
-			if (s->creep && sim_creep_margin(s, u->y[Y_S]) <= 0)
-				return creep_stall(u, t_run0, e);
-			double tret;
-			enum ts_ode_stop stop;
-			st = ts_ode_step(s->ode, u->t + MAX_SEGMENT_TIME_S, TS_ODE_ONE_STEP, &tret, &stop,
-					 NULL);
-			if (!st && stop == TS_ODE_CLOSE_ROOTS) {
-				if (recoveries++ < 100) {
-					/* a root function that stays at zero: restart here, where
-					 * CVODE leaves a function that starts at zero inactive */
-					fresh = 1;
-					continue;
-				}
-				st = TS_ERR_SOLVER;
-			}
-			if (st) {
-				char where[32];
-				sim_km(where, sizeof where, u->y[Y_S]);
-				return ts_err_set(e, st, "CVODE failed at %s: %s", where,
-						  ts_ode_why(s->ode));
-			}
-			double t_last = u->t, y_last[NYC] = {u->y[Y_S], u->y[Y_V]};
-			u->t = tret;
-			sim_cv_fetch(s, u->y);
-			if (tret > t_last)
-				quadrature(s, t_last, tret, y_last, u->y);
-			if (s->reg == TS_REG_BRAKE && s->cap_decel)
-				note_capped(u, y_last[Y_S]);
-			u->r->steps++;
-			if (u->t - t0 > MAX_SEGMENT_TIME_S || u->r->steps > MAX_STEPS_PER_RUN) {
-				char where[32];
-				sim_km(where, sizeof where, u->y[Y_S]);
-				return ts_err_set(e, TS_ERR_PHYSICS,
-						  "train makes no progress at %s (%.3f km/h after %.0f s)",
-						  where, u->y[Y_V] * 3.6, u->t - t0);
-			}
-			if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
-				/* the event root missed (a root function too small for
-				 * CVODE's sign test): the course would leave its section */
-				char where[32], at[32];
-				sim_km(where, sizeof where, u->y[Y_S]);
-				sim_km(at, sizeof at, s->next_x);
-				return ts_err_set(e, TS_ERR_SOLVER, "CVODE stepped past the event at %s "
-						  "without finding it (to %s)", at, where);
-			}
-			if (stop != TS_ODE_AT_ROOT) {
-				if ((st = check_short(u, 0, t_run0, e)))
-					return st;
-				sim_record(u, s->reg, u->t - t_run0);
+			if (again)
 				continue;
-			}
-			int info[NG] = {0};
-			ts_ode_roots_found(s->ode, info);
-			if (s->reg == TS_REG_BRAKE && info[G_1])
-				at_end = 1; /* speed 0: at the stop */
-			if (s->reg == TS_REG_ACCEL && (info[G_MIN] || info[G_ACC] || info[G_MINF]) &&
-			    !info[G_EVENT] && !info[G_1] && !info[G_2] && !info[G_3] &&
-			    !info[G_CREEP] && !info[G_KINK]) {
-				/* the minimum speed crossed, or a lowest point of the speed:
-				 * the right-hand side is unchanged, so CVODE goes on */
-				if (info[G_ACC] > 0 && u->y[Y_V] < u->r->crest_speed_mps) {
-					u->r->crest_speed_mps = u->y[Y_V];
-					u->r->crest_at_m = u->y[Y_S];
-				}
-				if (info[G_ACC] > 0 || info[G_MIN] < 0)
-					note_low(u);
-				if (info[G_MIN] && info[G_MIN] > 0) {
-					s->armed = s->mforce;
-				} else if (info[G_MIN] && s->armed && !s->o.min_speed_measure) {
-					struct shortfall sf;
-					fail_here(u, &u->r->below_min_speed, u->y[Y_V], t_run0, &sf);
-					char needs[200];
-					ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
-					return ts_err_set(e, TS_ERR_PHYSICS,
-							  "train falls below the minimum speed of %.1f km/h at "
-							  "%s on %.1f permille: %s", s->o.min_speed_mps * 3.6,
-							  sf.where, sf.w_grad, needs);
-				}
-				/* below V (a fall through it, or F(V) falling short of
-				 * W(x, V) on the way up): the rule's other half */
-				if ((st = check_short(u, info[G_MINF] != 0, t_run0, e)))
-					return st;
-				sim_record(u, s->reg, u->t - t_run0);
-				continue;
-			}
-			if (info[G_CREEP] && s->creep)
-				return creep_stall(u, t_run0, e);
-			if (info[G_3] > 0 && s->reg == TS_REG_ACCEL) {
-				/* past the stall speed after a start: G_CREEP off, by the
-				 * restart below or here */
-				info[G_3] = 0;
-				if (!info[G_EVENT] && !info[G_1] && !info[G_2]) {
-					fresh = 1;
-					sim_record(u, s->reg, u->t - t_run0);
-					continue;
-				}
-			}
-			if (info[G_3] && s->reg == TS_REG_COAST) {
-				char where[32], stopname[80];
-				sim_km(where, sizeof where, u->y[Y_S]);
-				snprintf(stopname, sizeof stopname, "%s", rt->stops[i + 1].name);
-				note_failure(u, &u->r->stalled, u->y[Y_S], 0, 0, 0);
-				return ts_err_set(e, TS_ERR_PHYSICS,
-						  "coasting from %.3f km, the train stops at %s, short of "
-						  "stop '%s'", s->coast_x / 1000, where, stopname);
-			}
-			if (info[G_3]) {
-				struct shortfall sf;
-				char needs[200];
-				fail_here(u, &u->r->stalled, u->y[Y_V], t_run0, &sf);
-				ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
-				return ts_err_set(e, TS_ERR_PHYSICS, "train stalls at %s on %.1f permille: %s",
-						  sf.where, sf.w_grad, needs);
-			}
-			if (info[G_EVENT] && !at_end) {
-				at_end = s->next_x >= s->seg_end;
-				u->y[Y_S] = s->next_x;
-			}
-			/* a restart at every event that changes the right-hand side,
-			 * kinks of the strip model included: carried across a kink, the
-			 * multistep history misjudges the local error (the energy balance
-			 * of long runs drifts to 1e-5).  An event that changes only a
-			 * root function (a speed limit) keeps CVODE going: see below. */
-			fresh = 1;
-			if (info[G_EVENT] && !info[G_1] && !info[G_2] && !info[G_3] &&
-			    !info[G_CREEP] && !info[G_KINK] && !at_end)
-				plain = 1;
 		}
 		if (at_end) {
 			double rest = u->y[Y_V] > 0 && !s->force_brake
@@ -1042,14 +1066,14 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 		struct lock_state before;
 		enum ts_regime reg_before = s->reg;
 		double v_before = u->y[Y_V];
-		if (plain)
+		if (lp.plain)
 			sim_lock_save(s, &before);
 		if ((st = decide(u, NULL, hint, e)) || (st = check_short(u, 0, t_run0, e)))
 			return st;
-		if (plain && s->reg == reg_before && u->y[Y_V] == v_before &&
+		if (lp.plain && s->reg == reg_before && u->y[Y_V] == v_before &&
 		    sim_lock_restore_same(s, &before))
-			fresh = 0; /* the same equations on: only the roots moved on */
-		plain = 0;
+			lp.fresh = 0; /* the same equations on: only the roots moved on */
+		lp.plain = 0;
 		sim_record(u, s->reg, u->t - t_run0);
 	}
 }
