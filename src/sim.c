@@ -45,6 +45,7 @@ void ts_sim_free(struct ts_sim *s)
 	workers_release(s);
 	cv_release(s);
 	release_train_data(s);
+	free(s->own);
 	free(s);
 }
 
@@ -53,40 +54,40 @@ void ts_sim_free(struct ts_sim *s)
  * train on the same route, keeping the integrator. */
 static void release_train_data(struct ts_sim *s)
 {
-	ts_track_release(&s->tk);
-	free(s->target_x);
+	ts_track_release(&s->own->tk);
+	free(s->own->target_x);
 	free(s->target_kmin);
-	s->target_x = s->target_kmin = NULL;
-	s->ntargets = 0;
-	for (size_t i = 0; i < s->ncurves; i++) {
-		free(s->curves[i].s);
-		free(s->curves[i].q);
-		free(s->curves[i].dq);
+	s->own->target_x = s->target_kmin = NULL;
+	s->own->ntargets = 0;
+	for (size_t i = 0; i < s->own->ncurves; i++) {
+		free(s->own->curves[i].s);
+		free(s->own->curves[i].q);
+		free(s->own->curves[i].dq);
 	}
-	free(s->curves);
-	s->curves = NULL;
-	s->ncurves = 0;
+	free(s->own->curves);
+	s->own->curves = NULL;
+	s->own->ncurves = 0;
 	s->cur = NULL;
-	free(s->kinks);
-	s->kinks = NULL;
-	s->nkinks = 0;
+	free(s->own->kinks);
+	s->own->kinks = NULL;
+	s->own->nkinks = 0;
 }
 
 static enum ts_status prepare(struct ts_sim *s, const struct ts_train *train, struct ts_err *e)
 {
 	workers_release(s);
 	release_train_data(s);
-	s->train = train;
-	s->regen_force_N = s->regen_power_W = 0;
-	double g = s->o.phys.gravity_mps2;
-	s->mass_kg = train->mass_kg;
-	s->meff_kg = train->eff_mass_kg;
-	s->weight_N = train->mass_kg * g;
-	s->decel_mps2 = train->brake_decel_mps2;
+	s->own->train = train;
+	s->own->regen_force_N = s->own->regen_power_W = 0;
+	double g = s->own->o.phys.gravity_mps2;
+	s->own->mass_kg = train->mass_kg;
+	s->own->meff_kg = train->eff_mass_kg;
+	s->own->weight_N = train->mass_kg * g;
+	s->own->decel_mps2 = train->brake_decel_mps2;
 	struct ts_davis_parts parts = ts_phys_train_davis_parts(train, g);
-	s->d_mech = parts.mech;
-	s->d_wind = parts.wind;
-	s->d_aero = parts.aero;
+	s->own->d_mech = parts.mech;
+	s->own->d_wind = parts.wind;
+	s->own->d_aero = parts.aero;
 
 	double units = 0, eff = 0, regen_eff_w = 0;
 	for (size_t i = 0; i < train->ngroups; i++) {
@@ -96,39 +97,40 @@ static enum ts_status prepare(struct ts_sim *s, const struct ts_train *train, st
 			continue;
 		units += n;
 		eff += n * v->efficiency;
-		s->regen_force_N += n * v->regen_force_N;
-		s->regen_power_W += n * v->regen_power_W;
+		s->own->regen_force_N += n * v->regen_force_N;
+		s->own->regen_power_W += n * v->regen_power_W;
 		regen_eff_w += n * v->regen_force_N * v->regen_efficiency;
 	}
-	s->efficiency = units > 0 ? eff / units : 1;
-	size_t nk = ts_phys_effort_kinks(train, &s->o.phys, 1.5 * train->max_speed_mps + 1, &s->kinks);
+	s->own->efficiency = units > 0 ? eff / units : 1;
+	size_t nk = ts_phys_effort_kinks(train, &s->own->o.phys, 1.5 * train->max_speed_mps + 1,
+					   &s->own->kinks);
 	if (nk == (size_t)-1)
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	s->nkinks = nk;
-	s->regen_eff = s->regen_force_N > 0 ? regen_eff_w / s->regen_force_N : 0;
+	s->own->nkinks = nk;
+	s->own->regen_eff = s->own->regen_force_N > 0 ? regen_eff_w / s->own->regen_force_N : 0;
 
 	/* the braking-force model when every vehicle states its braking force */
-	s->force_brake = train->brake_force_N > 0;
+	s->own->force_brake = train->brake_force_N > 0;
 	for (size_t i = 0; i < train->ngroups; i++)
 		if (!(train->groups[i].v->brake_force_N > 0))
-			s->force_brake = 0;
+			s->own->force_brake = 0;
 	/* with a service deceleration as well, that deceleration is the law and
 	 * the braking force its cap */
-	s->cap_decel = s->force_brake && s->decel_mps2 > 0;
-	s->brake_force_N = train->brake_force_N;
-	if (!s->force_brake && !(s->decel_mps2 > 0))
+	s->own->cap_decel = s->own->force_brake && s->own->decel_mps2 > 0;
+	s->own->brake_force_N = train->brake_force_N;
+	if (!s->own->force_brake && !(s->own->decel_mps2 > 0))
 		return ts_err_set(e, TS_ERR_INPUT,
 				  "train '%s' has no service deceleration (braking: deceleration)",
 				  train->spec);
-	s->f_min_N = s->o.min_speed_mps > 0 ? sim_available(s, s->o.min_speed_mps) : 0;
-	s->start_N = ts_phys_start_resistance_N(train, g);
-	s->start_accel_mps2 = s->o.min_start_accel_mps2 >= 0 ? s->o.min_start_accel_mps2
+	s->own->f_min_N = s->own->o.min_speed_mps > 0 ? sim_available(s, s->own->o.min_speed_mps) : 0;
+	s->own->start_N = ts_phys_start_resistance_N(train, g);
+	s->own->start_accel_mps2 = s->own->o.min_start_accel_mps2 >= 0 ? s->own->o.min_start_accel_mps2
 							     : ts_phys_default_start_accel_mps2(train);
-	enum ts_status st = ts_track_build(&s->tk, s->route, train, &s->o.phys,
-					   s->o.mass_model == TS_MASS_POINT, e);
+	enum ts_status st = ts_track_build(&s->own->tk, s->own->route, train, &s->own->o.phys,
+					   s->own->o.mass_model == TS_MASS_POINT, e);
 	if (!st)
 		st = sim_build_targets(s, e);
-	if (!st && s->force_brake && s->ode)
+	if (!st && s->own->force_brake && s->ode)
 		st = sim_build_curves(s, e);
 	return st;
 
@@ -136,10 +138,10 @@ static enum ts_status prepare(struct ts_sim *s, const struct ts_train *train, st
 
 void ts_sim_start_check(struct ts_sim *s, struct ts_start_check *out)
 {
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	s->locked = 0;
 	memset(out, 0, sizeof *out);
-	double worst = INFINITY, accel = s->meff_kg * s->start_accel_mps2;
+	double worst = INFINITY, accel = s->su->meff_kg * s->su->start_accel_mps2;
 	for (size_t i = 0; i + 1 < rt->nstops; i++) {
 		struct fstate f;
 		double W = sim_start_resistance(s, rt->stops[i].at_m, &f);
@@ -149,7 +151,7 @@ void ts_sim_start_check(struct ts_sim *s, struct ts_start_check *out)
 			out->stop = i;
 			out->resistance_N = W;
 			out->accel_N = accel;
-			out->accel_mps2 = s->start_accel_mps2;
+			out->accel_mps2 = s->su->start_accel_mps2;
 			out->needs_N = W + accel;
 			out->has_N = F;
 			out->gradient_permille = f.w_grad;
@@ -167,26 +169,25 @@ static enum ts_status cv_setup(struct ts_sim *s, struct ts_err *e)
 	 * 1e-9 m/s held the first, first-order steps after each restart to
 	 * milliseconds for no accuracy the run time or the energy balance shows
 	 * (demo: run time within 5e-10 of rtol 1e-10, balance 1e-10) */
-	double atol[NYC] = {s->o.rtol * 1e3, s->o.rtol * 1.0};
+	double atol[NYC] = {s->su->o.rtol * 1e3, s->su->o.rtol * 1.0};
 	struct ts_ode_spec sp = {.n = NYC, .rhs = sim_rhs, .nroots = NG, .roots = sim_roots, .data = s,
-				 .t0 = 0, .rtol = s->o.rtol, .atolv = atol, .max_steps = 100000};
+				 .t0 = 0, .rtol = s->su->o.rtol, .atolv = atol, .max_steps = 100000};
 	return ts_ode_new(&sp, &s->ode, e);
 }
 
-/* A worker for parallel sections: @s's read-only data, its own integrator,
- * phase state and braking-target buffer. */
+/* A worker for parallel sections: a state of its own over @s's setup, with
+ * its own integrator and braking-target minima (the phase state is set up
+ * by each section it runs). */
 static struct ts_sim *worker_new(const struct ts_sim *s, struct ts_err *e)
 {
-	struct ts_sim *w = malloc(sizeof *w);
+	struct ts_sim *w = calloc(1, sizeof *w);
 	if (!w)
 		return NULL;
-	*w = *s;
-	w->ode = NULL;
-	w->nworkers = 0;
-	memset(w->workers, 0, sizeof w->workers);
-	w->target_kmin = malloc((s->ntargets ? s->ntargets : 1) * sizeof *w->target_kmin);
-	if (w->target_kmin && s->ntargets)
-		memcpy(w->target_kmin, s->target_kmin, s->ntargets * sizeof *w->target_kmin);
+	w->su = s->su;
+	w->kmin_scale = s->kmin_scale;
+	w->target_kmin = malloc((s->su->ntargets ? s->su->ntargets : 1) * sizeof *w->target_kmin);
+	if (w->target_kmin && s->su->ntargets)
+		memcpy(w->target_kmin, s->target_kmin, s->su->ntargets * sizeof *w->target_kmin);
 	if (!w->target_kmin || cv_setup(w, e)) {
 		cv_release(w);
 		free(w->target_kmin);
@@ -217,20 +218,25 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 					  route->stops[i + 1].name,
 					  route->stops[i + 1].at_m - route->stops[i].at_m);
 	struct ts_sim *s = calloc(1, sizeof *s);
-	if (!s)
+	struct sim_setup *su = calloc(1, sizeof *su);
+	if (!s || !su) {
+		free(s);
+		free(su);
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	s->route = route;
-	s->train = train;
-	s->o = *opts;
-	if (!(s->o.rtol > 0 && s->o.rtol < 1e-2))
-		s->o.rtol = 1e-8;
+	}
+	s->su = s->own = su;
+	s->own->route = route;
+	s->own->train = train;
+	s->own->o = *opts;
+	if (!(s->own->o.rtol > 0 && s->own->o.rtol < 1e-2))
+		s->own->o.rtol = 1e-8;
 	enum ts_status st = prepare(s, train, e);
 	if (st)
 		goto fail;
 
 	if ((st = cv_setup(s, e)))
 		goto fail;
-	if (s->force_brake && (st = sim_build_curves(s, e)))
+	if (s->own->force_brake && (st = sim_build_curves(s, e)))
 		goto fail;
 	*out = s;
 	return TS_OK;
@@ -269,7 +275,7 @@ struct section_run {
 static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double v0, int moved,
 		    struct section_run *out)
 {
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	ts_err_init(&out->e);
 	out->r.stops = calloc(rt->nstops, sizeof *out->r.stops);
 	if (!out->r.stops) {
@@ -293,11 +299,11 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_drive *d,
 				  struct ts_section_result *out, struct ts_err *e)
 {
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	memset(out, 0, sizeof *out);
 	if (i + 1 >= rt->nstops)
 		return ts_err_set(e, TS_ERR_INPUT, "no section %zu on route '%s'", i, rt->name);
-	if (d && s->force_brake && d->ceiling_scale != 1)
+	if (d && s->su->force_brake && d->ceiling_scale != 1)
 		return ts_err_set(e, TS_ERR_INPUT, "scaled speeds need the service-deceleration "
 				  "braking model");
 	struct section_run sr;
@@ -309,8 +315,8 @@ enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_dr
 	out->running_time_s = sr.t;
 	out->energy_wheel_J = sr.y[Y_TRAC];
 	out->energy_braking_J = sr.y[Y_BRAKE];
-	out->energy_regen_J = s->regen_eff * sr.y[Y_ELEC];
-	out->energy_aux_J = s->train->aux_power_W * sr.t;
+	out->energy_regen_J = s->su->regen_eff * sr.y[Y_ELEC];
+	out->energy_aux_J = s->su->train->aux_power_W * sr.t;
 	out->energy_input_J = sim_input_energy(s, out->energy_wheel_J, out->energy_aux_J,
 					       out->energy_regen_J);
 	ts_sim_result_release(&sr.r);
@@ -346,8 +352,8 @@ static void *run_chunk(void *arg)
  * cores (at most TS_MAX_THREADS) or the option's number. */
 static int run_threads(const struct ts_sim *s)
 {
-	size_t nsec = s->route->nstops - 1;
-	long n = s->o.threads > 0 ? s->o.threads : sysconf(_SC_NPROCESSORS_ONLN);
+	size_t nsec = s->su->route->nstops - 1;
+	long n = s->su->o.threads > 0 ? s->su->o.threads : sysconf(_SC_NPROCESSORS_ONLN);
 	if (n > TS_MAX_THREADS)
 		n = TS_MAX_THREADS;
 	if ((size_t)n > nsec)
@@ -438,9 +444,9 @@ static void merge_stats(struct ts_sim_result *r, const struct ts_sim_result *l, 
  * the minimum speed (0 without the rule), and the highest ceiling there. */
 static double in_force_length(const struct ts_sim *s, double *cmax)
 {
-	const struct ts_profile *c = &s->tk.ceiling;
-	const struct ts_route *rt = s->route;
-	double vmin = s->o.min_speed_mps, a = rt->stops[0].at_m, b = rt->stops[rt->nstops - 1].at_m;
+	const struct ts_profile *c = &s->su->tk.ceiling;
+	const struct ts_route *rt = s->su->route;
+	double vmin = s->su->o.min_speed_mps, a = rt->stops[0].at_m, b = rt->stops[rt->nstops - 1].at_m;
 	*cmax = 0;
 	if (!(vmin > 0) || !c->n)
 		return 0;
@@ -464,7 +470,7 @@ static double in_force_length(const struct ts_sim *s, double *cmax)
 static void run_sections(struct ts_sim *s, const struct ts_drive *drives, struct section_run *runs,
 			 double v0, int moved, struct ts_sim_result *r)
 {
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	size_t nsec = rt->nstops - 1;
 	int nt = run_threads(s);
 	while (s->nworkers < nt - 1) {
@@ -512,7 +518,7 @@ static void run_sections(struct ts_sim *s, const struct ts_drive *drives, struct
 static void run_totals(const struct ts_sim *s, struct ts_sim_result *r, struct run *g, double pot,
 		       enum ts_status st)
 {
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	r->run_time_s = r->stops[rt->nstops - 1].arrival_s;
 	if (st)
 		r->run_time_s = g->t;
@@ -520,26 +526,26 @@ static void run_totals(const struct ts_sim *s, struct ts_sim_result *r, struct r
 	r->energy_wheel_J = g->y[Y_TRAC];
 	r->energy_braking_J = g->y[Y_BRAKE];
 	r->energy_electric_brake_J = g->y[Y_ELEC];
-	r->energy_regen_J = s->regen_eff * g->y[Y_ELEC];
-	r->energy_aux_J = s->train->aux_power_W * r->run_time_s;
+	r->energy_regen_J = s->su->regen_eff * g->y[Y_ELEC];
+	r->energy_aux_J = s->su->train->aux_power_W * r->run_time_s;
 	r->energy_input_J = sim_input_energy(s, r->energy_wheel_J, r->energy_aux_J, r->energy_regen_J);
 	r->energy_resistance_J = g->y[Y_RES];
 	r->energy_gradient_J = g->y[Y_GRAD];
 	r->energy_potential_J = pot;
-	r->energy_kinetic_J = 0.5 * s->meff_kg * g->y[Y_V] * g->y[Y_V];
+	r->energy_kinetic_J = 0.5 * s->su->meff_kg * g->y[Y_V] * g->y[Y_V];
 	if (r->brake_capped_m > 0 && r->nwarnings < TS_SIM_MAX_WARNINGS)
 		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
 			 "service braking at %.3g m/s2 needs more than the braking force of %.0f kN "
 			 "on descents, first from %.3f km on %.1f permille, over %.0f m in all: "
 			 "the train braked there with the force alone, down to %.3f m/s2 (at %.3f "
 			 "km on %.1f permille), and so began braking earlier",
-			 s->decel_mps2, s->brake_force_N / 1000, r->brake_capped_at_m / 1000,
+			 s->su->decel_mps2, s->su->brake_force_N / 1000, r->brake_capped_at_m / 1000,
 			 r->brake_capped_gradient_permille, r->brake_capped_m,
 			 r->brake_capped_decel_mps2, r->brake_capped_decel_at_m / 1000,
 			 r->brake_capped_decel_gradient_permille);
-	if (s->o.record && s->tk.ceiling.n) {
+	if (s->su->o.record && s->su->tk.ceiling.n) {
 		/* the ceiling with the course, so a picture draws what this run obeyed */
-		const struct ts_profile *c = &s->tk.ceiling;
+		const struct ts_profile *c = &s->su->tk.ceiling;
 		r->ceiling = malloc(c->n * sizeof *r->ceiling);
 		if (!r->ceiling)
 			g->failed_alloc = 1;
@@ -553,10 +559,10 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 				struct ts_sim_result *r, struct ts_err *e)
 {
 	memset(r, 0, sizeof *r);
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	r->diesel = 0;
-	for (size_t i = 0; i < s->train->ngroups; i++)
-		if (s->train->groups[i].v->has_traction && s->train->groups[i].v->diesel)
+	for (size_t i = 0; i < s->su->train->ngroups; i++)
+		if (s->su->train->groups[i].v->has_traction && s->su->train->groups[i].v->diesel)
 			r->diesel = 1;
 	if (rt->nstops < 2)
 		return ts_err_set(e, TS_ERR_INPUT, "route '%s' has no section between two stops",
@@ -575,13 +581,13 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	r->min_speed_short.short_N = -INFINITY;
 	double cmax;
 	r->min_speed_in_force_m = in_force_length(s, &cmax);
-	if (s->o.min_speed_mps > 0 && !(r->min_speed_in_force_m > 0))
+	if (s->su->o.min_speed_mps > 0 && !(r->min_speed_in_force_m > 0))
 		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
 			 "the minimum speed of %.1f km/h never comes into force: between the first "
 			 "and the last stop the ceiling (the speed limits under the train, and its "
-			 "maximum of %.1f km/h) is at most %.1f km/h", s->o.min_speed_mps * 3.6,
-			 s->train->max_speed_mps * 3.6, cmax * 3.6);
-	double v0 = s->o.entry_speed_mps > 0 ? s->o.entry_speed_mps : 0;
+			 "maximum of %.1f km/h) is at most %.1f km/h", s->su->o.min_speed_mps * 3.6,
+			 s->su->train->max_speed_mps * 3.6, cmax * 3.6);
+	double v0 = s->su->o.entry_speed_mps > 0 ? s->su->o.entry_speed_mps : 0;
 	int moved = v0 > 0;
 
 	run_sections(s, drives, runs, v0, moved, r);
@@ -601,8 +607,8 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		if (i == 0)
 			a->arrival_s = 0;
 		append_rows(&g, &sr->r, g.t,
-			    sim_input_energy(s, g.y[Y_TRAC], s->train->aux_power_W * g.t,
-					     s->regen_eff * g.y[Y_ELEC]));
+			    sim_input_energy(s, g.y[Y_TRAC], s->su->train->aux_power_W * g.t,
+					     s->su->regen_eff * g.y[Y_ELEC]));
 		if (sr->failed_alloc)
 			g.failed_alloc = 1;
 		merge_stats(r, &sr->r, i);
@@ -613,10 +619,10 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		sec->running_time_s = sr->t;
 		sec->energy_wheel_J = sr->y[Y_TRAC];
 		sec->energy_braking_J = sr->y[Y_BRAKE];
-		sec->energy_regen_J = s->regen_eff * sr->y[Y_ELEC];
-		pot += s->weight_N / 1000.0 *
-		       ts_profile_mean_integral(&s->tk.gradient, rt->stops[i].at_m, sr->y[Y_S],
-						s->tk.train_length_m);
+		sec->energy_regen_J = s->su->regen_eff * sr->y[Y_ELEC];
+		pot += s->su->weight_N / 1000.0 *
+		       ts_profile_mean_integral(&s->su->tk.gradient, rt->stops[i].at_m, sr->y[Y_S],
+						s->su->tk.train_length_m);
 		r->running_time_s += sr->t;
 		g.t += sr->t;
 		for (int j = Y_TRAC; j < NY; j++)
@@ -633,7 +639,7 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		b->arrival_s = g.t;
 		b->departure_s = g.t;
 		double dwell = i + 2 < rt->nstops ? rt->stops[i + 1].dwell_s : 0;
-		sec->energy_aux_J = s->train->aux_power_W * (sec->running_time_s + dwell);
+		sec->energy_aux_J = s->su->train->aux_power_W * (sec->running_time_s + dwell);
 		sec->energy_input_J = sim_input_energy(s, sec->energy_wheel_J, sec->energy_aux_J,
 						       sec->energy_regen_J);
 		if (dwell > 0) {

@@ -46,9 +46,9 @@ double sim_curve_q(struct ts_sim *s, const struct bcurve *c, double x)
 
 double sim_envelope(struct ts_sim *s, double x)
 {
-	if (s->force_brake)
+	if (s->su->force_brake)
 		return sim_curve_q(s, s->cur, x);
-	return s->brake_k - 2 * s->decel_mps2 * x;
+	return s->brake_k - 2 * s->su->decel_mps2 * x;
 }
 
 /* Restart CVODE at time @t from @y (head position and speed), its
@@ -106,7 +106,7 @@ static enum ts_status cannot_brake(const struct ts_sim *s, const struct fstate *
 	char where[32], needs[200];
 	sim_km(where, sizeof where, x);
 	ts_force_phrase(needs, sizeof needs, "needs more than", " of braking", "has", -f->W,
-			s->brake_force_N);
+			s->su->brake_force_N);
 	return ts_err_set(e, TS_ERR_PHYSICS, "train cannot brake at %s on %.1f permille: %s",
 			  where, f->w_grad, needs);
 }
@@ -123,7 +123,7 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
 	s->reg = TS_REG_BACK;
 	s->back_vmax = vmax;
 	s->back_smin = s0;
-	s->back_next = event_before(&s->tk, c->x_t);
+	s->back_next = event_before(&s->su->tk, c->x_t);
 	struct fstate f;
 	double t = 0;
 	sim_lock_at(s, y[Y_S], -1);
@@ -168,7 +168,7 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
 		ts_ode_roots_found(s->ode, info);
 		if (info[G_EVENT]) {
 			y[Y_S] = s->back_next;
-			s->back_next = event_before(&s->tk, y[Y_S]);
+			s->back_next = event_before(&s->su->tk, y[Y_S]);
 		}
 		if (info[G_3])
 			y[Y_S] = s0;
@@ -202,8 +202,8 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
  * and one above it is never binding. */
 enum ts_status sim_build_curves(struct ts_sim *s, struct ts_err *e)
 {
-	const struct ts_route *rt = s->route;
-	const struct ts_profile *c = &s->tk.ceiling;
+	const struct ts_route *rt = s->own->route;
+	const struct ts_profile *c = &s->own->tk.ceiling;
 	double vmax = 0;
 	for (size_t k = 0; k < c->n; k++)
 		if (c->val[k] > vmax)
@@ -213,10 +213,10 @@ enum ts_status sim_build_curves(struct ts_sim *s, struct ts_err *e)
 	enum ts_status st = TS_OK;
 	for (size_t i = 0; i + 1 < rt->nstops && !st; i++) {
 		double s0 = rt->stops[i].at_m, s1 = rt->stops[i + 1].at_m;
-		size_t first = s->ncurves;
+		size_t first = s->own->ncurves;
 		/* candidates from the stop backwards: the stop, then every ceiling drop */
 		size_t k = c->n;
-		int stop_done = s->o.open_end && i + 2 == rt->nstops; /* no stop to brake for */
+		int stop_done = s->own->o.open_end && i + 2 == rt->nstops; /* no stop to brake for */
 		while (!st) {
 			double xt, vt;
 			if (!stop_done) {
@@ -231,31 +231,31 @@ enum ts_status sim_build_curves(struct ts_sim *s, struct ts_err *e)
 				k--;
 				xt = c->x[k], vt = c->val[k];
 			}
-			if (s->ncurves > first) {
-				const struct bcurve *later = &s->curves[s->ncurves - 1];
+			if (s->own->ncurves > first) {
+				const struct bcurve *later = &s->own->curves[s->own->ncurves - 1];
 				s->curve_hint = 0;
 				if (!(vt * vt < sim_curve_q(s, later, xt)))
 					continue;
 			}
-			if (s->ncurves == cap) {
+			if (s->own->ncurves == cap) {
 				size_t nc = cap ? 2 * cap : 16;
-				struct bcurve *n = realloc(s->curves, nc * sizeof *n);
+				struct bcurve *n = realloc(s->own->curves, nc * sizeof *n);
 				if (!n)
 					return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-				s->curves = n;
+				s->own->curves = n;
 				cap = nc;
 			}
-			struct bcurve *bc = &s->curves[s->ncurves++];
+			struct bcurve *bc = &s->own->curves[s->own->ncurves++];
 			memset(bc, 0, sizeof *bc);
 			bc->x_t = xt;
 			bc->v_t = vt;
 			st = trace_curve(s, bc, s0, vmax, e);
 		}
 		/* this section's curves were made from the stop backwards: put them in order */
-		for (size_t a = first, b = s->ncurves - 1; a < b && s->ncurves > first; a++, b--) {
-			struct bcurve tmp = s->curves[a];
-			s->curves[a] = s->curves[b];
-			s->curves[b] = tmp;
+		for (size_t a = first, b = s->own->ncurves - 1; a < b && s->own->ncurves > first; a++, b--) {
+			struct bcurve tmp = s->own->curves[a];
+			s->own->curves[a] = s->own->curves[b];
+			s->own->curves[b] = tmp;
 		}
 	}
 	return st;
@@ -266,12 +266,12 @@ void sim_scale_targets(struct ts_sim *s, double scale)
 {
 	if (scale == s->kmin_scale)
 		return;
-	const struct ts_profile *c = &s->tk.ceiling;
+	const struct ts_profile *c = &s->su->tk.ceiling;
 	size_t n = 0;
 	for (size_t k = 1; k < c->n; k++)
 		if (c->val[k] < c->val[k - 1]) {
 			double v = scale * c->val[k];
-			s->target_kmin[n++] = v * v + 2 * s->decel_mps2 * c->x[k];
+			s->target_kmin[n++] = v * v + 2 * s->su->decel_mps2 * c->x[k];
 		}
 	for (size_t k = n; k-- > 1;)
 		if (s->target_kmin[k] < s->target_kmin[k - 1])
@@ -281,21 +281,21 @@ void sim_scale_targets(struct ts_sim *s, double scale)
 
 enum ts_status sim_build_targets(struct ts_sim *s, struct ts_err *e)
 {
-	const struct ts_profile *c = &s->tk.ceiling;
+	const struct ts_profile *c = &s->own->tk.ceiling;
 	size_t n = 0;
 	for (size_t k = 1; k < c->n; k++)
 		n += c->val[k] < c->val[k - 1];
-	s->target_x = malloc((n ? n : 1) * sizeof *s->target_x);
+	s->own->target_x = malloc((n ? n : 1) * sizeof *s->own->target_x);
 	s->target_kmin = malloc((n ? n : 1) * sizeof *s->target_kmin);
-	if (!s->target_x || !s->target_kmin)
+	if (!s->own->target_x || !s->target_kmin)
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	n = 0;
 	for (size_t k = 1; k < c->n; k++)
 		if (c->val[k] < c->val[k - 1]) {
-			s->target_x[n] = c->x[k];
+			s->own->target_x[n] = c->x[k];
 			n++;
 		}
-	s->ntargets = n;
+	s->own->ntargets = n;
 	s->kmin_scale = 0;
 	sim_scale_targets(s, 1);
 	return TS_OK;
@@ -303,16 +303,16 @@ enum ts_status sim_build_targets(struct ts_sim *s, struct ts_err *e)
 
 double sim_brake_k_at(const struct ts_sim *s, double x)
 {
-	double k = s->end_open ? NO_CURVE_Q : 2 * s->decel_mps2 * s->seg_end;
-	size_t lo = 0, hi = s->ntargets;
+	double k = s->end_open ? NO_CURVE_Q : 2 * s->su->decel_mps2 * s->seg_end;
+	size_t lo = 0, hi = s->su->ntargets;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->target_x[mid] <= x + 1e-9)
+		if (s->su->target_x[mid] <= x + 1e-9)
 			lo = mid + 1;
 		else
 			hi = mid;
 	}
-	if (lo < s->ntargets && s->target_kmin[lo] < k)
+	if (lo < s->su->ntargets && s->target_kmin[lo] < k)
 		k = s->target_kmin[lo];
 	return k;
 }
@@ -320,13 +320,13 @@ double sim_brake_k_at(const struct ts_sim *s, double x)
 /* The first braking curve whose target lies ahead of @x. */
 const struct bcurve *sim_curve_ahead(const struct ts_sim *s, double x)
 {
-	size_t lo = 0, hi = s->ncurves;
+	size_t lo = 0, hi = s->su->ncurves;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->curves[mid].x_t <= x + 1e-9)
+		if (s->su->curves[mid].x_t <= x + 1e-9)
 			lo = mid + 1;
 		else
 			hi = mid;
 	}
-	return lo < s->ncurves ? &s->curves[lo] : NULL;
+	return lo < s->su->ncurves ? &s->su->curves[lo] : NULL;
 }

@@ -60,21 +60,21 @@ int sim_roots(double t, const double *y, double *g, void *data)
 		g[G_3] = v - STALL_SPEED_MPS;
 		if (s->creep)
 			g[G_CREEP] = sim_creep_margin(s, x);
-		if (s->nkinks)
+		if (s->su->nkinks)
 			g[G_KINK] = (v - s->kink_lo) * (s->kink_hi - v);
 		/* offsets keep these from being identically zero at a balancing
 		 * speed, which stops CVODE ("root found at and very near t") */
-		if (s->o.min_speed_mps > 0)
-			g[G_MIN] = v - s->o.min_speed_mps + 1e-9;
+		if (s->su->o.min_speed_mps > 0)
+			g[G_MIN] = v - s->su->o.min_speed_mps + 1e-9;
 		if (s->mforce) {
 			/* min over u in [v, V] of F(u) - W(x, u) (above V: at V),
 			 * continuous in x and v; offset so that it is never
 			 * identically zero.  Above V a root is only momentum. */
 			struct shortmax m;
-			double vmin = s->o.min_speed_mps;
+			double vmin = s->su->o.min_speed_mps;
 			g[G_MINF] = -sim_short_max(s, x, v < vmin ? v : vmin, &m) + 1e-6;
 		}
-		if (s->o.find_crests || s->o.min_speed_mps > 0) {
+		if (s->su->o.find_crests || s->su->o.min_speed_mps > 0) {
 			struct fstate f;
 			sim_forces(s, TS_REG_ACCEL, x, v, &f);
 			/* offset: at a balancing speed a may be exactly 0 for a while,
@@ -99,18 +99,18 @@ int sim_roots(double t, const double *y, double *g, void *data)
 		g[G_EVENT] = x - s->back_next;
 		g[G_1] = v - s->back_vmax;
 		double W = sim_resistance(s, x, v, &f);
-		g[G_2] = s->brake_force_N + W;
+		g[G_2] = s->su->brake_force_N + W;
 		g[G_3] = x - s->back_smin;
-		if (s->cap_decel) /* where the cap starts or stops binding: a kink */
-			g[G_KINK] = s->meff_kg * s->decel_mps2 - W - s->brake_force_N;
+		if (s->su->cap_decel) /* where the cap starts or stops binding: a kink */
+			g[G_KINK] = s->su->meff_kg * s->su->decel_mps2 - W - s->su->brake_force_N;
 		break;
 	}
 	case TS_REG_BRAKE:
 		g[G_1] = v;
-		if (s->cap_decel) {
+		if (s->su->cap_decel) {
 			struct fstate f;
-			g[G_KINK] = s->meff_kg * s->decel_mps2 - sim_resistance(s, x, v, &f) -
-				    s->brake_force_N;
+			g[G_KINK] = s->su->meff_kg * s->su->decel_mps2 - sim_resistance(s, x, v, &f) -
+				    s->su->brake_force_N;
 		}
 		break;
 	default:
@@ -123,7 +123,7 @@ int sim_roots(double t, const double *y, double *g, void *data)
  * efficiency, plus its auxiliaries' @aux_J, less the @regen_J fed back (J). */
 double sim_input_energy(const struct ts_sim *s, double wheel_J, double aux_J, double regen_J)
 {
-	return wheel_J / s->efficiency + aux_J - regen_J;
+	return wheel_J / s->su->efficiency + aux_J - regen_J;
 }
 
 void sim_record(struct run *u, enum ts_regime reg, double t_aux)
@@ -131,7 +131,7 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 	struct ts_sim *s = u->s;
 	struct ts_sim_result *r = u->r;
 	double v = u->y[Y_V] > 0 ? u->y[Y_V] : 0;
-	double c = ts_profile_at(&s->tk.ceiling, u->y[Y_S]);
+	double c = ts_profile_at(&s->su->tk.ceiling, u->y[Y_S]);
 	if (reg != TS_REG_DWELL && v - c > r->max_overspeed_mps)
 		r->max_overspeed_mps = v - c;
 	if (v > r->max_speed_mps)
@@ -141,7 +141,7 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 		r->lowest_speed_at_m = u->y[Y_S];
 	}
 
-	if (!s->o.record || u->failed_alloc)
+	if (!s->su->o.record || u->failed_alloc)
 		return;
 	if (r->ntrace == u->trace_cap) {
 		size_t nc = u->trace_cap ? 2 * u->trace_cap : 1024;
@@ -167,8 +167,8 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 	row->w_gradient_permille = f.w_grad;
 	row->w_curve_permille = f.w_line;
 	row->power_W = (f.F - f.Fb) * v;
-	row->energy_J = sim_input_energy(s, u->y[Y_TRAC], s->train->aux_power_W * t_aux,
-					 s->regen_eff * u->y[Y_ELEC]);
+	row->energy_J = sim_input_energy(s, u->y[Y_TRAC], s->su->train->aux_power_W * t_aux,
+					 s->su->regen_eff * u->y[Y_ELEC]);
 }
 
 /* A lowest point of the speed while the minimum-speed rule is armed: a
@@ -193,10 +193,10 @@ static void note_capped(struct run *u, double x0)
 	struct ts_sim *s = u->s;
 	struct fstate f;
 	double W = sim_resistance(s, u->y[Y_S], u->y[Y_V], &f);
-	if (!(s->meff_kg * s->decel_mps2 - W > s->brake_force_N))
+	if (!(s->su->meff_kg * s->su->decel_mps2 - W > s->su->brake_force_N))
 		return;
 	struct ts_sim_result *r = u->r;
-	double a = (s->brake_force_N + W) / s->meff_kg;
+	double a = (s->su->brake_force_N + W) / s->su->meff_kg;
 	if (!(r->brake_capped_m > 0) || a < r->brake_capped_decel_mps2) {
 		r->brake_capped_decel_mps2 = a;
 		r->brake_capped_decel_at_m = u->y[Y_S];
@@ -218,7 +218,7 @@ static void note_capped(struct run *u, double x0)
 static double note_short(struct run *u)
 {
 	struct ts_sim *s = u->s;
-	double vmin = s->o.min_speed_mps, v = u->y[Y_V];
+	double vmin = s->su->o.min_speed_mps, v = u->y[Y_V];
 	if (!s->mforce || s->reg != TS_REG_ACCEL || !(v < vmin))
 		return -INFINITY;
 	struct shortmax m;
@@ -257,7 +257,7 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	struct ts_sim *s = u->s;
 	double x = u->y[Y_S], v = u->y[Y_V];
 	sim_lock_at(s, x, 1);
-	s->ceiling_mps = ts_profile_at(&s->tk.ceiling, x);
+	s->ceiling_mps = ts_profile_at(&s->su->tk.ceiling, x);
 	if (s->drive) {
 		s->ceiling_mps *= s->drive->ceiling_scale;
 		if (s->drive->cruise_mps > 0 && s->drive->cruise_mps < s->ceiling_mps)
@@ -265,7 +265,7 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	}
 	/* braking on a curve goes on until its target is passed */
 	int braking = s->reg == TS_REG_BRAKE && v > 0;
-	if (s->force_brake) {
+	if (s->su->force_brake) {
 		const struct bcurve *c = sim_curve_ahead(s, x);
 		braking = braking && c == s->cur;
 		s->cur = c;
@@ -277,7 +277,7 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	}
 	enum ts_regime before = s->reg;
 	enum ts_status st = choose(u, stop, hint, braking, e);
-	double vmin = s->o.min_speed_mps;
+	double vmin = s->su->o.min_speed_mps;
 	s->mforce = vmin > 0 && s->reg == TS_REG_ACCEL && s->ceiling_mps >= vmin - 1e-9;
 	if (s->reg == TS_REG_BRAKE) {
 		/* losing speed under full effort until braking: a lowest point
@@ -298,8 +298,9 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 {
 	struct ts_sim *s = u->s;
 	double x = u->y[Y_S], v = u->y[Y_V];
-	size_t k = ts_track_next_event(&s->tk, x + 1e-9);
-	s->next_x = k < s->tk.nevents && s->tk.events[k] < s->seg_end ? s->tk.events[k] : s->seg_end;
+	size_t k = ts_track_next_event(&s->su->tk, x + 1e-9);
+	s->next_x = k < s->su->tk.nevents && s->su->tk.events[k] < s->seg_end ? s->su->tk.events[k]
+									      : s->seg_end;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
 		s->reg = x >= s->coast_x - 1e-9 ? TS_REG_COAST : TS_REG_ACCEL;
@@ -335,15 +336,15 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 		u->y[Y_V] = v = s->ceiling_mps;
 		double W = sim_resistance(s, x, v, &f);
 		s->reg = sim_available(s, v) >= W ? TS_REG_HOLD : TS_REG_ACCEL;
-		if (s->reg == TS_REG_HOLD && s->force_brake) {
+		if (s->reg == TS_REG_HOLD && s->su->force_brake) {
 			/* holding on a descent needs braking; W is linear up to next_x */
 			double W1 = sim_resistance(s, s->next_x, v, &f);
 			double worst = W < W1 ? W : W1;
-			if (-worst > s->brake_force_N) {
+			if (-worst > s->su->brake_force_N) {
 				char needs[200];
 				sim_km(where, sizeof where, W < W1 ? x : s->next_x);
 				ts_force_phrase(needs, sizeof needs, "needs", " of braking", "has", -worst,
-						s->brake_force_N);
+						s->su->brake_force_N);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train cannot hold %.1f km/h at %s on %.1f permille: %s",
 						  v * 3.6, where, f.w_grad, needs);
@@ -357,7 +358,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 		 * with the minimum starting acceleration on top */
 		double F = sim_available(s, v), W = stop ? sim_start_resistance(s, x, &f)
 							: sim_resistance(s, x, v, &f);
-		double A = stop ? s->meff_kg * s->start_accel_mps2 : 0;
+		double A = stop ? s->su->meff_kg * s->su->start_accel_mps2 : 0;
 		if (F <= W + A) {
 			sim_km(where, sizeof where, x);
 			note_failure(u, stop ? &u->r->cannot_start : &u->r->stalled, x, f.w_grad,
@@ -365,7 +366,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 			if (stop) {
 				char needs[240];
 				ts_start_phrase(needs, sizeof needs, "needs", "has", W,
-						s->start_accel_mps2, A, F);
+						s->su->start_accel_mps2, A, F);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train cannot start at stop '%s' (%s) on %.1f permille: %s",
 						  stop, where, f.w_grad, needs);
@@ -383,8 +384,8 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
  * kink itself, the one the train is moving into. */
 static void kink_piece(struct ts_sim *s, double x, double v)
 {
-	const double *k = s->kinks;
-	size_t n = s->nkinks, j = 0;
+	const double *k = s->su->kinks;
+	size_t n = s->su->nkinks, j = 0;
 	while (j < n && k[j] <= v)
 		j++;
 	/* k[j - 1] <= v < k[j] */
@@ -419,7 +420,7 @@ static enum ts_status reinit(struct run *u, struct ts_err *e)
 	struct ts_sim *s = u->s;
 	enum ts_status st = sim_cv_load(s, u->t, u->y, e);
 	s->creep = s->reg == TS_REG_ACCEL && u->y[Y_V] < STALL_SPEED_MPS;
-	if (s->reg == TS_REG_ACCEL && s->nkinks)
+	if (s->reg == TS_REG_ACCEL && s->su->nkinks)
 		kink_piece(s, u->y[Y_S], u->y[Y_V]);
 	if (!st && (s->reg == TS_REG_ACCEL || s->reg == TS_REG_COAST)) {
 		/* creeping: G_3 also upwards, where G_CREEP is disarmed again */
@@ -459,8 +460,8 @@ static enum phase_end hold_phase(struct run *u)
 	double v = u->y[Y_V], x0 = u->y[Y_S], x1 = s->next_x;
 	enum phase_end end = END_POSITION;
 	double xb = INFINITY;
-	if (!s->force_brake) {
-		xb = (s->brake_k - v * v) / (2 * s->decel_mps2);
+	if (!s->su->force_brake) {
+		xb = (s->brake_k - v * v) / (2 * s->su->decel_mps2);
 	} else if (sim_curve_q(s, s->cur, x1) <= v * v) {
 		/* q falls along the curve: bisect for q(xb) = v^2 on [x0, x1] */
 		double lo = x0, hi = x1;
@@ -478,7 +479,7 @@ static enum phase_end hold_phase(struct run *u)
 		end = END_CURVE;
 	}
 	struct fstate f;
-	int point = s->tk.train_length_m <= 0;
+	int point = s->su->tk.train_length_m <= 0;
 	double F = x0 >= s->coast_x - 1e-9 ? 0 : sim_available(s, v);
 	double W0 = sim_resistance(s, x0, v, &f);
 	double W1 = point ? W0 : sim_resistance(s, x1, v, &f);
@@ -490,11 +491,11 @@ static enum phase_end hold_phase(struct run *u)
 		end = END_SHORT;
 		W1 = point ? W0 : sim_resistance(s, x1, v, &f);
 	}
-	double dx = x1 - x0, L = s->tk.train_length_m;
-	double cap = s->regen_force_N;
-	if (s->regen_power_W / v < cap)
-		cap = s->regen_power_W / v;
-	double grad = s->weight_N / 1000.0 * ts_profile_mean_integral(&s->tk.gradient, x0, x1, L);
+	double dx = x1 - x0, L = s->su->tk.train_length_m;
+	double cap = s->su->regen_force_N;
+	if (s->su->regen_power_W / v < cap)
+		cap = s->su->regen_power_W / v;
+	double grad = s->su->weight_N / 1000.0 * ts_profile_mean_integral(&s->su->tk.gradient, x0, x1, L);
 	u->y[Y_TRAC] += pos_int(W0, W1, dx);
 	u->y[Y_BRAKE] += pos_int(-W0, -W1, dx);
 	u->y[Y_ELEC] += pos_int(-W0, -W1, dx) - pos_int(-W0 - cap, -W1 - cap, dx);
@@ -512,14 +513,14 @@ static enum phase_end hold_phase(struct run *u)
  * roots min(F_b, F_regen, P_regen/v) keeps one branch. */
 static int brake_signs(struct ts_sim *s, double x0, double v0, double t, double *g)
 {
-	double b = s->decel_mps2, v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+	double b = s->su->decel_mps2, v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
 	struct fstate f;
-	g[0] = s->meff_kg * b - sim_resistance(s, x, v, &f);
-	if (!(s->regen_force_N > 0 && s->regen_power_W > 0))
+	g[0] = s->su->meff_kg * b - sim_resistance(s, x, v, &f);
+	if (!(s->su->regen_force_N > 0 && s->su->regen_power_W > 0))
 		return 1;
-	g[1] = g[0] - s->regen_force_N;
-	g[2] = s->regen_force_N * v - s->regen_power_W;
-	g[3] = g[0] * v - s->regen_power_W;
+	g[1] = g[0] - s->su->regen_force_N;
+	g[2] = s->su->regen_force_N * v - s->su->regen_power_W;
+	g[3] = g[0] * v - s->su->regen_power_W;
 	return 4;
 }
 
@@ -559,7 +560,7 @@ static void brake_work(struct ts_sim *s, double x0, double v0, double tau, doubl
 {
 	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
 	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-	double b = s->decel_mps2;
+	double b = s->su->decel_mps2;
 	double cut[2 + 4 * BRAKE_SCAN];
 	int nc = 0;
 	double g0[4], g1[4];
@@ -590,13 +591,13 @@ static void brake_work(struct ts_sim *s, double x0, double v0, double tau, doubl
 			double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
 			struct fstate f;
 			double W = sim_resistance(s, x, v, &f);
-			double need = s->meff_kg * b - W;
+			double need = s->su->meff_kg * b - W;
 			double wq = gw[q] * h / 2 * v;
 			double Fb = need > 0 ? need : 0;
 			trac += (need < 0 ? -need : 0) * wq;
 			brake += Fb * wq;
 			elec += sim_electric_brake(s, Fb, v) * wq;
-			res += (W - f.w_grad / 1000.0 * s->weight_N) * wq;
+			res += (W - f.w_grad / 1000.0 * s->su->weight_N) * wq;
 		}
 	}
 	dy[Y_TRAC] = trac;
@@ -604,14 +605,14 @@ static void brake_work(struct ts_sim *s, double x0, double v0, double tau, doubl
 	dy[Y_ELEC] = elec;
 	dy[Y_RES] = res;
 	double x1 = x0 + v0 * tau - b * tau * tau / 2;
-	dy[Y_GRAD] = s->weight_N / 1000.0 *
-		     ts_profile_mean_integral(&s->tk.gradient, x0, x1, s->tk.train_length_m);
+	dy[Y_GRAD] = s->su->weight_N / 1000.0 *
+		     ts_profile_mean_integral(&s->su->tk.gradient, x0, x1, s->su->tk.train_length_m);
 }
 
 static enum phase_end brake_phase(struct run *u, double t_run0)
 {
 	struct ts_sim *s = u->s;
-	double v0 = u->y[Y_V], x0 = u->y[Y_S], b = s->decel_mps2;
+	double v0 = u->y[Y_V], x0 = u->y[Y_S], b = s->su->decel_mps2;
 	double tau, x1;
 	enum phase_end end;
 	double disc = v0 * v0 - 2 * b * (s->next_x - x0);
@@ -626,7 +627,7 @@ static enum phase_end brake_phase(struct run *u, double t_run0)
 	}
 	double dy[NY] = {0}, y0[NY], t0 = u->t;
 	memcpy(y0, u->y, sizeof y0);
-	if (s->o.record) {
+	if (s->su->o.record) {
 		/* points along the curve for the driving course */
 		for (int k = 1; k < 8; k++) {
 			double tk = tau * k / 8;
@@ -666,12 +667,12 @@ static int quad_signs(struct ts_sim *s, double x, double v, double *g)
 	sim_forces(s, s->reg, x, v, &f);
 	int n = 0;
 	g[n++] = f.Fb - f.F;
-	if (s->cap_decel)
-		g[n++] = s->meff_kg * s->decel_mps2 - f.W - s->brake_force_N;
-	if (s->regen_force_N > 0 && s->regen_power_W > 0) {
-		g[n++] = f.Fb - s->regen_force_N;
-		g[n++] = s->regen_force_N * v - s->regen_power_W;
-		g[n++] = f.Fb * v - s->regen_power_W;
+	if (s->su->cap_decel)
+		g[n++] = s->su->meff_kg * s->su->decel_mps2 - f.W - s->su->brake_force_N;
+	if (s->su->regen_force_N > 0 && s->su->regen_power_W > 0) {
+		g[n++] = f.Fb - s->su->regen_force_N;
+		g[n++] = s->su->regen_force_N * v - s->su->regen_power_W;
+		g[n++] = f.Fb * v - s->su->regen_power_W;
 	}
 	return n;
 }
@@ -777,8 +778,8 @@ static void quadrature(struct ts_sim *s, double a, double b, const double *y0, d
 			y[Y_TRAC] += w * f.F;
 			y[Y_BRAKE] += w * f.Fb;
 			y[Y_ELEC] += w * sim_electric_brake(s, f.Fb, v);
-			y[Y_RES] += w * (f.W - f.w_grad / 1000.0 * s->weight_N);
-			y[Y_GRAD] += w * f.w_grad / 1000.0 * s->weight_N;
+			y[Y_RES] += w * (f.W - f.w_grad / 1000.0 * s->su->weight_N);
+			y[Y_GRAD] += w * f.w_grad / 1000.0 * s->su->weight_N;
 		}
 	}
 }
@@ -825,12 +826,12 @@ static enum ts_status check_short(struct run *u, int crossing, double t_run0, st
 {
 	struct ts_sim *s = u->s;
 	double d = note_short(u);
-	if (!(crossing ? d > -1e-3 : d > 0) || s->o.min_speed_measure ||
-	    !(u->y[Y_V] < s->o.min_speed_mps))
+	if (!(crossing ? d > -1e-3 : d > 0) || s->su->o.min_speed_measure ||
+	    !(u->y[Y_V] < s->su->o.min_speed_mps))
 		return TS_OK;
 	struct shortfall sf;
 	struct shortmax m;
-	double v = u->y[Y_V], vmin = s->o.min_speed_mps;
+	double v = u->y[Y_V], vmin = s->su->o.min_speed_mps;
 	sim_short_max(s, u->y[Y_S], v, &m);
 	fail_here(u, &u->r->cannot_reach_min_speed, m.u, t_run0, &sf);
 	u->r->below_min_speed = 1;
@@ -862,7 +863,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 				   struct loop *lp, int *again, int *at_end, struct ts_err *e)
 {
 	struct ts_sim *s = u->s;
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	enum ts_status st;
 	if (lp->fresh && (st = reinit(u, e)))
 		return st;
@@ -892,7 +893,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 	sim_cv_fetch(s, u->y);
 	if (tret > t_last)
 		quadrature(s, t_last, tret, y_last, u->y);
-	if (s->reg == TS_REG_BRAKE && s->cap_decel)
+	if (s->reg == TS_REG_BRAKE && s->su->cap_decel)
 		note_capped(u, y_last[Y_S]);
 	u->r->steps++;
 	if (u->t - t0 > MAX_SEGMENT_TIME_S || u->r->steps > MAX_STEPS_PER_RUN) {
@@ -935,14 +936,14 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 			note_low(u);
 		if (info[G_MIN] && info[G_MIN] > 0) {
 			s->armed = s->mforce;
-		} else if (info[G_MIN] && s->armed && !s->o.min_speed_measure) {
+		} else if (info[G_MIN] && s->armed && !s->su->o.min_speed_measure) {
 			struct shortfall sf;
 			fail_here(u, &u->r->below_min_speed, u->y[Y_V], t_run0, &sf);
 			char needs[200];
 			ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 			return ts_err_set(e, TS_ERR_PHYSICS,
 					  "train falls below the minimum speed of %.1f km/h at "
-					  "%s on %.1f permille: %s", s->o.min_speed_mps * 3.6,
+					  "%s on %.1f permille: %s", s->su->o.min_speed_mps * 3.6,
 					  sf.where, sf.w_grad, needs);
 		}
 		/* below V (a fall through it, or F(V) falling short of
@@ -1003,13 +1004,13 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts_err *e)
 {
 	struct ts_sim *s = u->s;
-	const struct ts_route *rt = s->route;
+	const struct ts_route *rt = s->su->route;
 	s->seg_end = rt->stops[i + 1].at_m;
 	s->coast_x = s->drive ? s->drive->coast_from_m : INFINITY;
-	if (!s->force_brake)
+	if (!s->su->force_brake)
 		sim_scale_targets(s, s->drive ? s->drive->ceiling_scale : 1);
 	s->armed = 0;
-	s->end_open = s->o.open_end && i + 2 == rt->nstops;
+	s->end_open = s->su->o.open_end && i + 2 == rt->nstops;
 	double t0 = u->t;
 	enum ts_status st = decide(u, rt->stops[i].name, -1, e);
 	if (st || (st = check_short(u, 0, t_run0, e)))
@@ -1018,7 +1019,7 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 	struct loop lp = {1, 0, 0};
 	for (;;) {
 		int at_end = 0, hint = -1;
-		if (s->reg == TS_REG_HOLD || (s->reg == TS_REG_BRAKE && !s->force_brake)) {
+		if (s->reg == TS_REG_HOLD || (s->reg == TS_REG_BRAKE && !s->su->force_brake)) {
 			enum phase_end pe = s->reg == TS_REG_HOLD ? hold_phase(u) : brake_phase(u, t_run0);
 			if (u->t - t0 > MAX_SEGMENT_TIME_S) {
 				char where[32];
@@ -1046,8 +1047,8 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 				continue;
 		}
 		if (at_end) {
-			double rest = u->y[Y_V] > 0 && !s->force_brake
-					      ? u->y[Y_V] * u->y[Y_V] / (2 * s->decel_mps2) : 0;
+			double rest = u->y[Y_V] > 0 && !s->su->force_brake
+					      ? u->y[Y_V] * u->y[Y_V] / (2 * s->su->decel_mps2) : 0;
 			double err = s->end_open ? 0 : fabs(u->y[Y_S] + rest - s->seg_end);
 			struct ts_stop_result *sr = &u->r->stops[i + 1];
 			sr->stop_error_m = err;

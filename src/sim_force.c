@@ -37,9 +37,9 @@
  * piece it is leaving. */
 void sim_lock_at(struct ts_sim *s, double x, int dir)
 {
-	const struct ts_profile *p[NLOCK] = {&s->tk.gradient, &s->tk.line, &s->tk.aero,
-					     &s->tk.open};
-	double L = s->tk.train_length_m, d = dir * 1e-6;
+	const struct ts_profile *p[NLOCK] = {&s->su->tk.gradient, &s->su->tk.line, &s->su->tk.aero,
+					     &s->su->tk.open};
+	double L = s->su->tk.train_length_m, d = dir * 1e-6;
 	s->lock_x = x;
 	s->end_valid = 0;
 	for (int k = 0; k < NLOCK; k++) {
@@ -95,14 +95,14 @@ static double davis(const struct ts_davis *d, double v)
 double sim_available(const struct ts_sim *s, double v)
 {
 	struct ts_effort ef;
-	ts_phys_effort(s->train, &s->o.phys, v, &ef);
+	ts_phys_effort(s->su->train, &s->su->o.phys, v, &ef);
 	return ef.available_N;
 }
 
 /* Resistance at head position @x and speed @v, split into its parts. */
 double sim_resistance(struct ts_sim *s, double x, double v, struct fstate *f)
 {
-	double L = s->tk.train_length_m, aero, open;
+	double L = s->su->tk.train_length_m, aero, open;
 	if (s->locked) {
 		double d = x - s->lock_x;
 		f->w_grad = s->lock_val[L_GRAD] + s->lock_slope[L_GRAD] * d;
@@ -110,14 +110,15 @@ double sim_resistance(struct ts_sim *s, double x, double v, struct fstate *f)
 		aero = s->lock_val[L_AERO] + s->lock_slope[L_AERO] * d;
 		open = s->lock_val[L_OPEN] + s->lock_slope[L_OPEN] * d;
 	} else {
-		f->w_grad = ts_profile_mean_hint(&s->tk.gradient, x, L, s->hint[L_GRAD]);
-		f->w_line = ts_profile_mean_hint(&s->tk.line, x, L, s->hint[L_LINE]);
-		aero = ts_profile_mean_hint(&s->tk.aero, x, L, s->hint[L_AERO]);
-		open = ts_profile_mean_hint(&s->tk.open, x, L, s->hint[L_OPEN]);
+		f->w_grad = ts_profile_mean_hint(&s->su->tk.gradient, x, L, s->hint[L_GRAD]);
+		f->w_line = ts_profile_mean_hint(&s->su->tk.line, x, L, s->hint[L_LINE]);
+		aero = ts_profile_mean_hint(&s->su->tk.aero, x, L, s->hint[L_AERO]);
+		open = ts_profile_mean_hint(&s->su->tk.open, x, L, s->hint[L_OPEN]);
 	}
-	double wt = davis(&s->d_mech, v) + open * davis(&s->d_wind, v) + aero * davis(&s->d_aero, v);
-	f->w_train = 1000.0 * wt / s->weight_N;
-	f->W = wt + (f->w_grad + f->w_line) / 1000.0 * s->weight_N;
+	double wt = davis(&s->su->d_mech, v) + open * davis(&s->su->d_wind, v) +
+		    aero * davis(&s->su->d_aero, v);
+	f->w_train = 1000.0 * wt / s->su->weight_N;
+	f->W = wt + (f->w_grad + f->w_line) / 1000.0 * s->su->weight_N;
 	return f->W;
 }
 
@@ -130,7 +131,7 @@ void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct
 	switch ((int)reg) {
 	case TS_REG_ACCEL:
 		f->F = sim_available(s, v);
-		f->a = (f->F - W) / s->meff_kg;
+		f->a = (f->F - W) / s->su->meff_kg;
 		break;
 	case TS_REG_HOLD:
 		if (W >= 0)
@@ -141,32 +142,32 @@ void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct
 		break;
 	case TS_REG_BACK:
 	case TS_REG_BRAKE: {
-		double need = s->meff_kg * s->decel_mps2 - W;
-		if (s->force_brake && (!s->cap_decel || need > s->brake_force_N)) {
-			f->Fb = s->brake_force_N;
-			f->a = -(s->brake_force_N + W) / s->meff_kg;
+		double need = s->su->meff_kg * s->su->decel_mps2 - W;
+		if (s->su->force_brake && (!s->su->cap_decel || need > s->su->brake_force_N)) {
+			f->Fb = s->su->brake_force_N;
+			f->a = -(s->su->brake_force_N + W) / s->su->meff_kg;
 			break;
 		}
 		if (need >= 0)
 			f->Fb = need;
 		else
 			f->F = -need;
-		f->a = -s->decel_mps2;
+		f->a = -s->su->decel_mps2;
 		break;
 	}
 	case TS_REG_COAST:
 	case TS_REG_DWELL:
 	default:
-		f->a = reg == TS_REG_DWELL ? 0 : -W / s->meff_kg;
+		f->a = reg == TS_REG_DWELL ? 0 : -W / s->su->meff_kg;
 		break;
 	}
 }
 
 double sim_electric_brake(const struct ts_sim *s, double Fb, double v)
 {
-	double fe = Fb < s->regen_force_N ? Fb : s->regen_force_N;
-	if (v > 0 && s->regen_power_W / v < fe)
-		fe = s->regen_power_W / v;
+	double fe = Fb < s->su->regen_force_N ? Fb : s->su->regen_force_N;
+	if (v > 0 && s->su->regen_power_W / v < fe)
+		fe = s->su->regen_power_W / v;
 	return fe;
 }
 
@@ -205,22 +206,22 @@ static void short_at(struct ts_sim *s, double x, double u, double *best, struct 
 
 double sim_short_max(struct ts_sim *s, double x, double v, struct shortmax *m)
 {
-	double vmin = s->o.min_speed_mps, best = -INFINITY;
+	double vmin = s->su->o.min_speed_mps, best = -INFINITY;
 	if (v < 0)
 		v = 0;
 	/* V first, so that a tie keeps V (the speed the rule names) */
 	short_at(s, x, vmin, &best, m);
 	short_at(s, x, v, &best, m);
-	size_t lo = 0, hi = s->nkinks;
+	size_t lo = 0, hi = s->su->nkinks;
 	while (lo < hi) { /* the first kink above v */
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->kinks[mid] <= v)
+		if (s->su->kinks[mid] <= v)
 			lo = mid + 1;
 		else
 			hi = mid;
 	}
-	for (size_t k = lo; k < s->nkinks && s->kinks[k] < vmin; k++)
-		short_at(s, x, s->kinks[k], &best, m);
+	for (size_t k = lo; k < s->su->nkinks && s->su->kinks[k] < vmin; k++)
+		short_at(s, x, s->su->kinks[k], &best, m);
 	return best;
 }
 
@@ -274,5 +275,5 @@ double sim_start_resistance(struct ts_sim *s, double x, struct fstate *f)
 	sim_resistance(s, x, 0, f);
 	/* start_N is at least the running resistance at rest in the open air
 	 * (ts_phys_start_resistance_N), which is the most it can be */
-	return s->start_N + (f->w_grad + f->w_line) / 1000.0 * s->weight_N;
+	return s->su->start_N + (f->w_grad + f->w_line) / 1000.0 * s->su->weight_N;
 }

@@ -25,7 +25,11 @@ enum { G_EVENT, G_1, G_2, G_3, G_MIN, G_ACC, G_CREEP, G_KINK, G_MINF, NG };
  * aero (the factor on c v^2), open (the open-air share of the headwind terms) */
 enum { L_GRAD, L_LINE, L_AERO, L_OPEN, NLOCK };
 
-struct ts_sim {
+/* What the runs of a simulator only read: the route and the train, the
+ * options, the track as the train meets it, the train's figures, the braking
+ * targets and curves, the kinks of the effort.  Built once by ts_sim_new
+ * (again by ts_sim_set_train), owned by the simulator, shared by its workers. */
+struct sim_setup {
 	const struct ts_route *route;
 	const struct ts_train *train;
 	struct ts_sim_opts o;
@@ -36,9 +40,10 @@ struct ts_sim {
 	double start_N;       /* basic resistance at rest, starting (ts_phys_start_resistance_N) */
 	double start_accel_mps2; /* the minimum starting acceleration (ts_sim_opts) */
 	double efficiency, regen_force_N, regen_power_W, regen_eff;
-	/* ceiling drops as braking targets: position and suffix minimum of v^2 + 2 b x */
+	/* ceiling drops as braking targets: their positions (the suffix minima of
+	 * v^2 + 2 b x are each state's, target_kmin) */
 	size_t ntargets;
-	double *target_x, *target_kmin;
+	double *target_x;
 	/* braking-force model: the relevant braking curves of every section,
 	 * integrated backwards from their targets, in order of position */
 	int force_brake;
@@ -48,6 +53,20 @@ struct ts_sim {
 	int cap_decel;
 	size_t ncurves;
 	struct bcurve *curves;
+	/* speeds where the available effort has a kink (ts_phys_effort_kinks):
+	 * accelerating, CVODE restarts at each, as at a section boundary */
+	double *kinks;
+	size_t nkinks;
+	double f_min_N;       /* the available effort at the minimum speed */
+};
+
+/* A simulator's state as one thread runs it: the phase, the locked line
+ * terms, the integrator; the simulator itself is the first of them. */
+struct ts_sim {
+	const struct sim_setup *su; /* read only: the owner's */
+	struct sim_setup *own;      /* the owner's setup (NULL in a worker) */
+	/* the suffix minimum of v^2 + 2 b x over the braking targets (scale_targets) */
+	double *target_kmin;
 	const struct bcurve *cur;   /* the curve of the envelope ahead of the head */
 	size_t curve_hint;
 	double back_vmax, back_smin, back_next;
@@ -84,17 +103,12 @@ struct ts_sim {
 	 * V where it is, F(u) >= W(x, u) for u in [v, V] (short_max) */
 	int mforce;
 	int armed;
-	double f_min_N;
 	int creep;            /* accelerating below the stall speed: G_CREEP is armed */
 	/* CVODE's position state is measured from x0, the head position at the
 	 * last (re-)initialisation, so its relative tolerance applies to the
 	 * distance run since then, not to the distance from the line's origin
 	 * (which loosened it to millimetres tens of kilometres out) */
 	double x0;
-	/* speeds where the available effort has a kink (ts_phys_effort_kinks):
-	 * accelerating, CVODE restarts at each, as at a section boundary */
-	double *kinks;
-	size_t nkinks;
 	double kink_lo, kink_hi; /* the smooth piece of the current phase */
 	const struct ts_drive *drive; /* how the current section is driven (NULL: fastest) */
 	double coast_x;       /* coasting from here on (INFINITY: never) */
@@ -105,10 +119,9 @@ struct ts_sim {
 	long rhs_evals;
 
 	/* Sections between stops are independent (each starts and ends at
-	 * standstill): a run may hand some to workers, copies of this setup
-	 * that share its read-only data (route, track, curves, targets, kinks)
-	 * and have their own integrator and phase state.  Made on first use,
-	 * dropped when the train changes. */
+	 * standstill): a run may hand some to workers, states of their own
+	 * (integrator, phase, braking-target minima) over the owner's setup.
+	 * Made on first use, dropped when the train changes. */
 	int nworkers;
 	struct ts_sim *workers[TS_MAX_THREADS - 1];
 };
