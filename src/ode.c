@@ -1,5 +1,5 @@
 /* ode.c - the one file that talks to SUNDIALS CVODE: the integrator of
- * the simulator (sim.c), the vertical dynamics (dynamics.c) and the pitch
+ * the simulator (sim_drive.c, sim_brake.c), the vertical dynamics (dynamics.c) and the pitch
  * model (pitch.c), behind ode.h's plain arrays and function pointers.
  *
  *     dy/dt = f(t, y),  y(t0) = y0,  y in R^n

@@ -302,7 +302,7 @@ enum ts_status ts_pitch_history_from_run(const struct ts_train *t, size_t group,
 		return ts_err_set(e, TS_ERR_INPUT, "the run has no driving course (record it)");
 	const struct ts_vehicle *v = t->groups[group].v;
 	struct share sh = {t, group, o, 0};
-	/* the braking-force model when every vehicle states a force (as sim.c),
+	/* the braking-force model when every vehicle states a force (as sim.c sets it up),
 	 * else one deceleration for the whole train: braking by mass */
 	int force_brake = t->brake_force_N > 0;
 	for (size_t i = 0; i < t->ngroups; i++)

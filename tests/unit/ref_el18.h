@@ -15,7 +15,7 @@
  * Written from the model's equations alone (no ts_sim_*, ts_phys_* or
  * track code; the route file is read for its data only), for an EL 18
  * hauling a trailing mass M of wagon_4x18t (rolling_stock/el18.yaml,
- * wagon_4x18t.yaml; the equations of src/physics.c and src/sim.c):
+ * wagon_4x18t.yaml; the equations of src/physics.c and src/sim_force.c):
  *   effort      F(v) = min(275 kN, P/v, mu(v) g 82.2 t), P = 5.8333333 MW,
  *               mu = 0.161 + 7.5/(3.6 v + 44) (Curtius-Kniffler, v in m/s)
  *   resistance  W = g/1000 [2.2 x 82.2 t + f_aero 3 (3.6 v/100)^2 82.2 t
@@ -35,7 +35,7 @@
  * the ceiling ahead and of the next stop.  The time of a step is
  * 2 h/(v_i + v_i+1), exact under a constant acceleration; the first piece
  * from rest is integrated in time (ref_start).  A stall is where the speed
- * falls to the simulator's stall speed, 0.01 m/s (src/sim.c). */
+ * falls to the simulator's stall speed, 0.01 m/s (src/sim_private.h). */
 struct ref_prof {
 	size_t n;
 	double x[64], val[64]; /* val[k] from x[k] to x[k + 1]; val[0] before x[0] */

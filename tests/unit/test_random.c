@@ -530,7 +530,7 @@ static int nstalls, nruns_ok, nmaxload, nbounded;
  * (none now: the braking work under the braking-force model, W, off by up
  * to 1.4e-2 of a section where a CVODE step crossed a kink of its
  * integrands, was fixed by cutting each braking step's Gauss sum there,
- * quad_cuts() in src/sim.c; its cases 73, 268, 392 and 500 are in the
+ * quad_cuts() in src/sim_drive.c; its cases 73, 268, 392 and 500 are in the
  * default set, and 574, 678, 722 and 823 below).
  * The cases that once failed run in every `make test` (below,
  * past the first TS_RANDOM_CASES): a start-limited maxload answer whose

@@ -1,6 +1,6 @@
 /* test_sim.c - the CVODE simulator against closed forms (each written out
  * beside its check; the equations of motion are those at the head of
- * src/sim.c) and against a reference integration in distance written here,
+ * src/sim_force.c) and against a reference integration in distance written here,
  * the energy balance, the speed ceiling with the train-length rule, stopping
  * accuracy, convergence in the tolerance, stalls and curve resistance. */
 #include "check.h"
