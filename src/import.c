@@ -334,40 +334,19 @@ static const struct ts_ynode *first_item(const struct ts_ydoc *d, const struct t
 	return l;
 }
 
-static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struct lmap *lm,
-			       struct ts_err *e)
+/* The means TrainRuns takes over a formation (tests/data/railtoolkit): the
+ * type of the train, the rotating-mass factor, the lowest speed limit and
+ * the wagons' resistance coefficients; *@pick the vehicle at each place. */
+struct rtk_form {
+	int passenger;
+	double xi, vmin, wb, wr, wa;
+};
+
+static enum ts_status rtk_formation(const struct ts_ydoc *d, const struct ts_ynode *fm,
+				    const struct ts_ynode *vl, const struct rtk_vehicle *v,
+				    size_t *pick, struct rtk_form *f, struct ts_err *e)
 {
-	const struct ts_ynode *r = d->root;
-	static const char *const keys[] = {"schema", "schema_version", "trains", "vehicles", NULL};
-	enum ts_status st = ts_y_keys(d, r, "railtoolkit rolling stock", keys, e);
-	if (st || (st = check_version(d, r, e)))
-		return st;
-	const struct ts_ynode *trains = first_item(d, r, "trains", e);
-	const struct ts_ynode *vl = trains ? first_item(d, r, "vehicles", e) : NULL;
-	if (!trains || !vl)
-		return e->status;
-	const struct ts_ynode *tr = trains->items[0], *fm, *x;
-	static const char *const tkeys[] = {"id", "name", "UUID", "formation", NULL};
-	char tname[128], tid[64];
-	if ((st = ts_y_keys(d, tr, "railtoolkit train", tkeys, e)) ||
-	    (st = ts_y_need(d, tr, "railtoolkit train", "name", &x, e)) ||
-	    (st = ts_y_string(d, x, "name", tname, sizeof tname, e)) ||
-	    (st = ts_y_need(d, tr, "railtoolkit train", "id", &x, e)) ||
-	    (st = ts_y_string(d, x, "id", tid, sizeof tid, e)) ||
-	    (st = ts_y_need(d, tr, "railtoolkit train", "formation", &fm, e)) ||
-	    (st = ts_y_expect(d, fm, "formation", TS_Y_SEQ, e)))
-		return st;
-	if (fm->n == 0)
-		return ts_err_at(e, TS_ERR_INPUT, d->file, fm->line, fm->col, "formation is empty");
-	struct rtk_vehicle *v = calloc(vl->n, sizeof *v);
-	size_t *pick = calloc(fm->n, sizeof *pick);
-	if (!v || !pick) {
-		free(v);
-		free(pick);
-		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	}
-	for (size_t i = 0; i < vl->n && !st; i++)
-		st = rtk_vehicle(d, vl->items[i], &v[i], e);
+	enum ts_status st = TS_OK;
 	/* the formation's vehicles, the train's type and its means */
 	int passenger = 0, units = 0;
 	double m_empty = 0, xi_m = 0, vmin = INFINITY, wb = 0, wr = 0, wa = 0;
@@ -411,11 +390,8 @@ static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struc
 	if (!st && !isfinite(vmin))
 		st = ts_err_at(e, TS_ERR_INPUT, d->file, fm->line, fm->col,
 			       "no vehicle of the formation has a speed_limit");
-	if (st) {
-		free(v);
-		free(pick);
+	if (st)
 		return st;
-	}
 	/* a lone unit without a value: 1.08 */
 	double xi = fm->n == 1 && !v[pick[0]].has_rot ? 1.08 : xi_m / m_empty;
 	/* TrainRuns' factor on the loaded mass as each vehicle's on its tare */
@@ -433,11 +409,8 @@ static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struc
 				       xi_tare, w->mass_t);
 		}
 	}
-	if (st) {
-		free(v);
-		free(pick);
+	if (st)
 		return st;
-	}
 	if (nw && same) {
 		/* one kind of wagon: its own figures, free of rounding */
 		wb = b0, wr = r0, wa = a0;
@@ -445,6 +418,148 @@ static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struc
 		wb /= nw;
 		wr /= nw;
 		wa /= nw;
+	}
+	f->passenger = passenger;
+	f->xi = xi;
+	f->vmin = vmin;
+	f->wb = wb;
+	f->wr = wr;
+	f->wa = wa;
+	return TS_OK;
+}
+
+/* One vehicle of a railtoolkit train as a trainsim vehicle entry, on the
+ * train's factor and means (rtk_formation). */
+static void rtk_write_vehicle(const struct ts_ydoc *d, struct ts_buf *b, struct lmap *lm,
+			      const struct rtk_vehicle *w, const struct rtk_form *fo, struct ts_err *e)
+{
+	double xi = fo->xi, vmin = fo->vmin, wb = fo->wb, wr = fo->wr, wa = fo->wa;
+	int passenger = fo->passenger;
+	int powered = w->type == RTK_TRACTION || w->type == RTK_MU;
+	char sid[64];
+	safe_id(sid, sizeof sid, w->id);
+	const struct ts_ynode *wn = w->n;
+	mark(lm, b, key_or(wn, "id"));
+	ts_buf_printf(b, "  - id: %s\n", sid);
+	mark(lm, b, key_or(wn, "name"));
+	ts_buf_printf(b, "    name: ");
+	yaml_str(b, w->name);
+	ts_buf_printf(b, "\n");
+	mark(lm, b, key_or(wn, "vehicle_type"));
+	ts_buf_printf(b, "    kind: %s\n",
+		      w->type == RTK_TRACTION ? "locomotive"
+		      : w->type == RTK_MU     ? "multiple_unit"
+		      : w->type == RTK_FREIGHT ? "wagon"
+					       : "coach");
+	mark(lm, b, key_or(wn, "mass"));
+	ts_buf_printf(b, "    mass: %.17g t\n", w->mass_t);
+	mark(lm, b, key_or(wn, "load_limit"));
+	if (w->load_t > 0)
+		ts_buf_printf(b, "    load: %.17g t             # load_limit: run fully loaded\n",
+			      w->load_t);
+	mark(lm, b, wn);
+	ts_buf_printf(b, "    axles: 4                  # assumed: the schema has no axles\n");
+	if (powered) {
+		ts_buf_printf(b, "    driven_axles: 4\n");
+		double adh = w->traction_t < w->mass_t + w->load_t ? w->traction_t
+								   : w->mass_t + w->load_t;
+		mark(lm, b, key_or(wn, ts_y_get(wn, "mass_traction") ? "mass_traction" : "mass"));
+		ts_buf_printf(b, "    adhesive_mass: %.17g t\n", adh);
+	}
+	mark(lm, b, key_or(wn, "length"));
+	ts_buf_printf(b, "    length: %.17g m\n", w->length_m);
+	mark(lm, b, key_or(wn, "speed_limit"));
+	ts_buf_printf(b, "    max_speed: %.17g km/h\n", w->has_speed ? w->speed_kmh : vmin);
+	mark(lm, b, key_or(wn, "rotation_mass"));
+	if (w->load_t > 0)
+		ts_buf_printf(b, "    rotating_mass_factor: %.17g   # the train's %.6g on the "
+				 "loaded mass, as a factor on the tare\n", rtk_xi_tare(xi, w), xi);
+	else
+		ts_buf_printf(b, "    rotating_mass_factor: %.17g   # the train's: "
+				 "empty-mass mean\n", xi);
+	mark(lm, b, wn);
+	ts_buf_printf(b, "    starting_resistance: 0 permille   # the source has no "
+			 "breakaway: the running resistance at rest\n");
+	mark(lm, b, key_or(wn, "base_resistance"));
+	if (powered)
+		ts_buf_printf(b, "    resistance: {form: wende, a_driven: %.17g permille, "
+				 "a_carrying: %.17g permille, c_per_100kmh2: %.17g permille, "
+				 "headwind: 15 km/h, weight: empty}\n",
+			      w->base, w->roll, w->air);
+	else if (w->type == RTK_FREIGHT)
+		ts_buf_printf(b, "    resistance: {form: strahl, a: %.17g permille, "
+				 "c_per_100kmh2: %.17g permille, headwind: 0 km/h}"
+				 "   # the formation's means\n", wb, wa);
+	else
+		ts_buf_printf(b, "    resistance: {form: sauthoff, a: %.17g permille, "
+				 "b_per_100kmh: %.17g permille, c_per_100kmh2: %.17g permille, "
+				 "headwind: 15 km/h}   # the formation's means\n", wb, wr, wa);
+	if (powered) {
+		double f0;
+		num(d, w->te->items[0]->items[1], "force", &f0, e);
+		mark(lm, b, w->te->items[0]);
+		ts_buf_printf(b, "    traction:\n      starting_effort: %.17g N\n", f0);
+		mark(lm, b, key_or(wn, "power_type"));
+		ts_buf_printf(b, "      energy: %s\n", w->diesel ? "diesel" : "electric");
+		mark(lm, b, w->te);
+		ts_buf_printf(b, "      tractive_effort:\n");
+		for (size_t k = 0; k < w->te->n; k++) {
+			double sp, f;
+			num(d, w->te->items[k]->items[0], "speed", &sp, e);
+			num(d, w->te->items[k]->items[1], "force", &f, e);
+			mark(lm, b, w->te->items[k]);
+			ts_buf_printf(b, "        - [%.17g km/h, %.17g N]\n", sp, f);
+		}
+		mark(lm, b, wn);
+		ts_buf_printf(b, "    adhesion: none            # TrainRuns has no adhesion limit\n");
+		mark(lm, b, key_or(wn, "a_braking"));
+		double dec = w->has_braking ? -w->a_braking : passenger ? 0.375 : 0.225;
+		ts_buf_printf(b, "    braking: {deceleration: %.17g m/s2}%s\n", dec,
+			      w->has_braking ? "" : "   # TrainRuns' default for the train's type");
+	}
+}
+
+static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struct lmap *lm,
+			       struct ts_err *e)
+{
+	const struct ts_ynode *r = d->root;
+	static const char *const keys[] = {"schema", "schema_version", "trains", "vehicles", NULL};
+	enum ts_status st = ts_y_keys(d, r, "railtoolkit rolling stock", keys, e);
+	if (st || (st = check_version(d, r, e)))
+		return st;
+	const struct ts_ynode *trains = first_item(d, r, "trains", e);
+	const struct ts_ynode *vl = trains ? first_item(d, r, "vehicles", e) : NULL;
+	if (!trains || !vl)
+		return e->status;
+	const struct ts_ynode *tr = trains->items[0], *fm, *x;
+	static const char *const tkeys[] = {"id", "name", "UUID", "formation", NULL};
+	char tname[128], tid[64];
+	if ((st = ts_y_keys(d, tr, "railtoolkit train", tkeys, e)) ||
+	    (st = ts_y_need(d, tr, "railtoolkit train", "name", &x, e)) ||
+	    (st = ts_y_string(d, x, "name", tname, sizeof tname, e)) ||
+	    (st = ts_y_need(d, tr, "railtoolkit train", "id", &x, e)) ||
+	    (st = ts_y_string(d, x, "id", tid, sizeof tid, e)) ||
+	    (st = ts_y_need(d, tr, "railtoolkit train", "formation", &fm, e)) ||
+	    (st = ts_y_expect(d, fm, "formation", TS_Y_SEQ, e)))
+		return st;
+	if (fm->n == 0)
+		return ts_err_at(e, TS_ERR_INPUT, d->file, fm->line, fm->col, "formation is empty");
+	struct rtk_vehicle *v = calloc(vl->n, sizeof *v);
+	size_t *pick = calloc(fm->n, sizeof *pick);
+	if (!v || !pick) {
+		free(v);
+		free(pick);
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	}
+	for (size_t i = 0; i < vl->n && !st; i++)
+		st = rtk_vehicle(d, vl->items[i], &v[i], e);
+	struct rtk_form f;
+	if (!st)
+		st = rtk_formation(d, fm, vl, v, pick, &f, e);
+	if (st) {
+		free(v);
+		free(pick);
+		return st;
 	}
 	char c1[600], c2[600];
 	mark(lm, b, r);
@@ -486,88 +601,7 @@ static enum ts_status rtk_stock(const struct ts_ydoc *d, struct ts_buf *b, struc
 			used |= pick[k] == i;
 		if (!used)
 			continue;
-		int powered = w->type == RTK_TRACTION || w->type == RTK_MU;
-		char sid[64];
-		safe_id(sid, sizeof sid, w->id);
-		const struct ts_ynode *wn = w->n;
-		mark(lm, b, key_or(wn, "id"));
-		ts_buf_printf(b, "  - id: %s\n", sid);
-		mark(lm, b, key_or(wn, "name"));
-		ts_buf_printf(b, "    name: ");
-		yaml_str(b, w->name);
-		ts_buf_printf(b, "\n");
-		mark(lm, b, key_or(wn, "vehicle_type"));
-		ts_buf_printf(b, "    kind: %s\n",
-			      w->type == RTK_TRACTION ? "locomotive"
-			      : w->type == RTK_MU     ? "multiple_unit"
-			      : w->type == RTK_FREIGHT ? "wagon"
-						       : "coach");
-		mark(lm, b, key_or(wn, "mass"));
-		ts_buf_printf(b, "    mass: %.17g t\n", w->mass_t);
-		mark(lm, b, key_or(wn, "load_limit"));
-		if (w->load_t > 0)
-			ts_buf_printf(b, "    load: %.17g t             # load_limit: run fully loaded\n",
-				      w->load_t);
-		mark(lm, b, wn);
-		ts_buf_printf(b, "    axles: 4                  # assumed: the schema has no axles\n");
-		if (powered) {
-			ts_buf_printf(b, "    driven_axles: 4\n");
-			double adh = w->traction_t < w->mass_t + w->load_t ? w->traction_t
-									   : w->mass_t + w->load_t;
-			mark(lm, b, key_or(wn, ts_y_get(wn, "mass_traction") ? "mass_traction" : "mass"));
-			ts_buf_printf(b, "    adhesive_mass: %.17g t\n", adh);
-		}
-		mark(lm, b, key_or(wn, "length"));
-		ts_buf_printf(b, "    length: %.17g m\n", w->length_m);
-		mark(lm, b, key_or(wn, "speed_limit"));
-		ts_buf_printf(b, "    max_speed: %.17g km/h\n", w->has_speed ? w->speed_kmh : vmin);
-		mark(lm, b, key_or(wn, "rotation_mass"));
-		if (w->load_t > 0)
-			ts_buf_printf(b, "    rotating_mass_factor: %.17g   # the train's %.6g on the "
-					 "loaded mass, as a factor on the tare\n", rtk_xi_tare(xi, w), xi);
-		else
-			ts_buf_printf(b, "    rotating_mass_factor: %.17g   # the train's: "
-					 "empty-mass mean\n", xi);
-		mark(lm, b, wn);
-		ts_buf_printf(b, "    starting_resistance: 0 permille   # the source has no "
-				 "breakaway: the running resistance at rest\n");
-		mark(lm, b, key_or(wn, "base_resistance"));
-		if (powered)
-			ts_buf_printf(b, "    resistance: {form: wende, a_driven: %.17g permille, "
-					 "a_carrying: %.17g permille, c_per_100kmh2: %.17g permille, "
-					 "headwind: 15 km/h, weight: empty}\n",
-				      w->base, w->roll, w->air);
-		else if (w->type == RTK_FREIGHT)
-			ts_buf_printf(b, "    resistance: {form: strahl, a: %.17g permille, "
-					 "c_per_100kmh2: %.17g permille, headwind: 0 km/h}"
-					 "   # the formation's means\n", wb, wa);
-		else
-			ts_buf_printf(b, "    resistance: {form: sauthoff, a: %.17g permille, "
-					 "b_per_100kmh: %.17g permille, c_per_100kmh2: %.17g permille, "
-					 "headwind: 15 km/h}   # the formation's means\n", wb, wr, wa);
-		if (powered) {
-			double f0;
-			num(d, w->te->items[0]->items[1], "force", &f0, e);
-			mark(lm, b, w->te->items[0]);
-			ts_buf_printf(b, "    traction:\n      starting_effort: %.17g N\n", f0);
-			mark(lm, b, key_or(wn, "power_type"));
-			ts_buf_printf(b, "      energy: %s\n", w->diesel ? "diesel" : "electric");
-			mark(lm, b, w->te);
-			ts_buf_printf(b, "      tractive_effort:\n");
-			for (size_t k = 0; k < w->te->n; k++) {
-				double sp, f;
-				num(d, w->te->items[k]->items[0], "speed", &sp, e);
-				num(d, w->te->items[k]->items[1], "force", &f, e);
-				mark(lm, b, w->te->items[k]);
-				ts_buf_printf(b, "        - [%.17g km/h, %.17g N]\n", sp, f);
-			}
-			mark(lm, b, wn);
-			ts_buf_printf(b, "    adhesion: none            # TrainRuns has no adhesion limit\n");
-			mark(lm, b, key_or(wn, "a_braking"));
-			double dec = w->has_braking ? -w->a_braking : passenger ? 0.375 : 0.225;
-			ts_buf_printf(b, "    braking: {deceleration: %.17g m/s2}%s\n", dec,
-				      w->has_braking ? "" : "   # TrainRuns' default for the train's type");
-		}
+		rtk_write_vehicle(d, b, lm, w, &f, e);
 	}
 	free(v);
 	free(pick);
