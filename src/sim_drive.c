@@ -506,14 +506,67 @@ static enum phase_end hold_phase(struct run *u)
 	return end;
 }
 
+/* The cuts of [0, end] where a sign of @signs changes: 0, the roots in
+ * ascending order (from @nscan samples, each placed by bisection to the
+ * last representable point, 60 halvings at most) and @end; returns their
+ * count.  @cut holds 2 + nscan * SIGNS_MAX.  A pair of roots closer
+ * together than a sample's spacing (a tangency) can be missed, at an error
+ * of the order of the sliver between them. */
+#define SIGNS_MAX 5
+typedef int (*sign_fn)(void *ctx, double r, double *g);
+
+static int sign_cuts(sign_fn signs, void *ctx, double end, int nscan, double *cut)
+{
+	int nc = 0;
+	double g0[SIGNS_MAX], g1[SIGNS_MAX], gm[SIGNS_MAX];
+	cut[nc++] = 0;
+	int ng = signs(ctx, 0, g0);
+	for (int k = 1; k <= nscan; k++) {
+		double ra = end * (k - 1) / nscan, rb = end * k / nscan;
+		signs(ctx, rb, g1);
+		int first = nc;
+		for (int j = 0; j < ng; j++) {
+			if ((g0[j] < 0) == (g1[j] < 0))
+				continue;
+			double lo = ra, hi = rb;
+			int neg = g0[j] < 0;
+			for (int i = 0; i < 60; i++) {
+				double mid = lo + (hi - lo) / 2;
+				if (mid <= lo || mid >= hi)
+					break;
+				signs(ctx, mid, gm);
+				if ((gm[j] < 0) == neg)
+					lo = mid;
+				else
+					hi = mid;
+			}
+			double r = lo + (hi - lo) / 2;
+			int i = nc++;
+			for (; i > first && cut[i - 1] > r; i--)
+				cut[i] = cut[i - 1];
+			cut[i] = r;
+		}
+		memcpy(g0, g1, sizeof g0);
+	}
+	cut[nc++] = end;
+	return nc;
+}
+
 /* Along a braking curve from (x0, v0) at b, at time t: the signs that pick
  * the branch of each work integrand.  g[0] = m_eff b - W (braking force
  * asked; below 0 the train needs traction), g[1] = g[0] - F_regen,
  * g[2] = F_regen v - P_regen, g[3] = g[0] v - P_regen: between two of their
  * roots min(F_b, F_regen, P_regen/v) keeps one branch. */
-static int brake_signs(struct ts_sim *s, double x0, double v0, double t, double *g)
+struct brake_curve {
+	struct ts_sim *s;
+	double x0, v0;
+};
+
+static int brake_signs(void *ctx, double t, double *g)
 {
-	double b = s->su->decel_mps2, v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
+	const struct brake_curve *c = ctx;
+	struct ts_sim *s = c->s;
+	double b = s->su->decel_mps2, v = c->v0 - b * t, x = c->x0 + c->v0 * t - b * t * t / 2;
 	struct fstate f;
 	g[0] = s->su->meff_kg * b - sim_resistance(s, x, v, &f);
 	if (!(s->su->regen_force_N > 0 && s->su->regen_power_W > 0))
@@ -522,26 +575,6 @@ static int brake_signs(struct ts_sim *s, double x0, double v0, double t, double 
 	g[2] = s->su->regen_force_N * v - s->su->regen_power_W;
 	g[3] = g[0] * v - s->su->regen_power_W;
 	return 4;
-}
-
-/* The root of sign function @j in [lo, hi], where it changes sign: bisection
- * to the last representable time (60 halvings at most). */
-static double brake_root(struct ts_sim *s, double x0, double v0, int j, double lo, double hi)
-{
-	double g[4];
-	brake_signs(s, x0, v0, lo, g);
-	int neg = g[j] < 0;
-	for (int i = 0; i < 60; i++) {
-		double mid = lo + (hi - lo) / 2;
-		if (mid <= lo || mid >= hi)
-			break;
-		brake_signs(s, x0, v0, mid, g);
-		if ((g[j] < 0) == neg)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo + (hi - lo) / 2;
 }
 
 #define BRAKE_SCAN 16 /* samples of the sign functions along one braking curve */
@@ -553,34 +586,15 @@ static double brake_root(struct ts_sim *s, double x0, double v0, int j, double l
  * one branch: F_b = max(m_eff b - W, 0), its traction counterpart, and the
  * electric share min(F_b, F_regen, P_regen/v) (P_regen/v times v is
  * constant).  The curve is cut at the roots of the sign functions
- * (brake_signs), found from BRAKE_SCAN samples and bisection; a pair of
- * roots closer together than a sample's spacing (a tangency) can be missed,
- * at an error of the order of the sliver between them. */
+ * (brake_signs, sign_cuts). */
 static void brake_work(struct ts_sim *s, double x0, double v0, double tau, double *dy)
 {
 	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
 	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double b = s->su->decel_mps2;
-	double cut[2 + 4 * BRAKE_SCAN];
-	int nc = 0;
-	double g0[4], g1[4];
-	int ng = brake_signs(s, x0, v0, 0, g0);
-	cut[nc++] = 0;
-	for (int k = 1; k <= BRAKE_SCAN; k++) {
-		double ta = tau * (k - 1) / BRAKE_SCAN, tb = tau * k / BRAKE_SCAN;
-		brake_signs(s, x0, v0, tb, g1);
-		int first = nc;
-		for (int j = 0; j < ng; j++)
-			if ((g0[j] < 0) != (g1[j] < 0)) {
-				double r = brake_root(s, x0, v0, j, ta, tb);
-				int i = nc++;
-				for (; i > first && cut[i - 1] > r; i--)
-					cut[i] = cut[i - 1];
-				cut[i] = r;
-			}
-		memcpy(g0, g1, sizeof g0);
-	}
-	cut[nc++] = tau;
+	double cut[2 + SIGNS_MAX * BRAKE_SCAN];
+	struct brake_curve bc = {s, x0, v0};
+	int nc = sign_cuts(brake_signs, &bc, tau, BRAKE_SCAN, cut);
 	double trac = 0, brake = 0, elec = 0, res = 0;
 	for (int k = 0; k + 1 < nc; k++) {
 		double h = cut[k + 1] - cut[k];
@@ -695,49 +709,18 @@ static void hermite_at(const struct hermite *c, double r, double *x, double *v)
 }
 
 #define QUAD_SCAN 8    /* samples of quad_signs along one braking step */
-#define QUAD_SIGNS 5   /* at most that many sign functions */
 
-/* The fractions of a braking step where a sign of quad_signs changes, in
- * (0, 1), ascending, after cut[0] = 0 and before the closing 1; returns
- * their count with both ends. */
-static int quad_cuts(struct ts_sim *s, const struct hermite *c, double *cut)
+struct quad_step {
+	struct ts_sim *s;
+	const struct hermite *c;
+};
+
+static int quad_step_signs(void *ctx, double r, double *g)
 {
-	int nc = 0;
-	double g0[QUAD_SIGNS], g1[QUAD_SIGNS], gm[QUAD_SIGNS], x, v;
-	cut[nc++] = 0;
-	hermite_at(c, 0, &x, &v);
-	int ng = quad_signs(s, x, v, g0);
-	for (int k = 1; k <= QUAD_SCAN; k++) {
-		double ra = (double)(k - 1) / QUAD_SCAN, rb = (double)k / QUAD_SCAN;
-		hermite_at(c, rb, &x, &v);
-		quad_signs(s, x, v, g1);
-		int first = nc;
-		for (int j = 0; j < ng; j++) {
-			if ((g0[j] < 0) == (g1[j] < 0))
-				continue;
-			double lo = ra, hi = rb;
-			int neg = g0[j] < 0;
-			for (int i = 0; i < 60; i++) {
-				double mid = lo + (hi - lo) / 2;
-				if (mid <= lo || mid >= hi)
-					break;
-				hermite_at(c, mid, &x, &v);
-				quad_signs(s, x, v, gm);
-				if ((gm[j] < 0) == neg)
-					lo = mid;
-				else
-					hi = mid;
-			}
-			double r = lo + (hi - lo) / 2;
-			int i = nc++;
-			for (; i > first && cut[i - 1] > r; i--)
-				cut[i] = cut[i - 1];
-			cut[i] = r;
-		}
-		memcpy(g0, g1, sizeof g0);
-	}
-	cut[nc++] = 1;
-	return nc;
+	const struct quad_step *q = ctx;
+	double x, v;
+	hermite_at(q->c, r, &x, &v);
+	return quad_signs(q->s, x, v, g);
 }
 
 static void quadrature(struct ts_sim *s, double a, double b, const double *y0, double *y)
@@ -762,10 +745,12 @@ static void quadrature(struct ts_sim *s, double a, double b, const double *y0, d
 	s->end_v = v1;
 	s->end_a = a1;
 	struct hermite c = {y0[Y_S], y[Y_S], v0, v1, a0, a1, H};
-	double cut[2 + QUAD_SIGNS * QUAD_SCAN] = {0, 1};
+	double cut[2 + SIGNS_MAX * QUAD_SCAN] = {0, 1};
 	int nc = 2;
-	if (s->reg == TS_REG_BRAKE || s->reg == TS_REG_BACK)
-		nc = quad_cuts(s, &c, cut);
+	if (s->reg == TS_REG_BRAKE || s->reg == TS_REG_BACK) {
+		struct quad_step q = {s, &c};
+		nc = sign_cuts(quad_step_signs, &q, 1, QUAD_SCAN, cut);
+	}
 	for (int p = 0; p + 1 < nc; p++) {
 		double r0 = cut[p], hr = cut[p + 1] - cut[p];
 		if (hr <= 0)
