@@ -209,4 +209,33 @@ struct ts_report_unit {
 void ts_report_unit_transfer(const struct ts_train *t, size_t g, const struct ts_phys_opts *o,
 			     double speed, struct ts_report_unit *u);
 
+/* --- the simulator's model at a point, for the optimizers (sim.c) --- */
+
+struct ts_sim;
+/** The line at head position @x as a run meets it: the resistance
+ * W(v) = a + b v + c v^2 with every line term (means over the train under
+ * the strip model), its gradient term, and the speed ceiling there. */
+struct ts_sim_point {
+	double w_a_N, w_b_Ns_per_m, w_c_Ns2_per_m2;
+	double gradient_permille;
+	double ceiling_mps;
+};
+void ts_sim_point(struct ts_sim *s, double x, struct ts_sim_point *p);
+/** The available effort min(TE, P/v, mu Q) at speed @v (N). */
+double ts_sim_effort_N(const struct ts_sim *s, double v);
+/** The electric brake's most at speed @v: min(F_regen, P_regen / v) (N). */
+double ts_sim_ebrake_N(const struct ts_sim *s, double v);
+/** The train's figures a run uses.  Service braking: deceleration
+ * @decel_mps2, the braking force m_eff b - W it takes; with @force_brake
+ * the braking force @brake_force_N instead (deceleration (F_B + W)/m_eff),
+ * where @cap_decel, only where m_eff b - W would ask more.  Input energy:
+ * wheel work / @efficiency + @aux_power_W t - @regen_eff times the
+ * electric braking work. */
+struct ts_sim_figures {
+	double meff_kg, efficiency, regen_eff, aux_power_W;
+	int force_brake, cap_decel;
+	double decel_mps2, brake_force_N;
+};
+void ts_sim_figures(const struct ts_sim *s, struct ts_sim_figures *f);
+
 #endif

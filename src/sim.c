@@ -16,6 +16,53 @@ const char *ts_regime_name(enum ts_regime r)
 	return (unsigned)r < 5 ? n[r] : "?";
 }
 
+const char *ts_action_name(enum ts_action a)
+{
+	static const char *const n[] = {"power", "hold", "coast", "brake"};
+	return (unsigned)a < 4 ? n[a] : "?";
+}
+
+/* ---- the model at a point, for the optimizers (internal.h) ---- */
+
+void ts_sim_point(struct ts_sim *s, double x, struct ts_sim_point *p)
+{
+	struct fstate f;
+	int locked = s->locked;
+	s->locked = 0;
+	/* W is a quadratic in v at a fixed x: three speeds give it exactly */
+	double w0 = sim_resistance(s, x, 0, &f), w1 = sim_resistance(s, x, 1, &f);
+	double w2 = sim_resistance(s, x, 2, &f);
+	s->locked = locked;
+	p->w_a_N = w0;
+	p->w_c_Ns2_per_m2 = (w2 - 2 * w1 + w0) / 2;
+	p->w_b_Ns_per_m = w1 - w0 - p->w_c_Ns2_per_m2;
+	p->gradient_permille = f.w_grad;
+	p->ceiling_mps = ts_profile_at(&s->su->tk.ceiling, x);
+}
+
+double ts_sim_effort_N(const struct ts_sim *s, double v)
+{
+	return sim_available(s, v);
+}
+
+double ts_sim_ebrake_N(const struct ts_sim *s, double v)
+{
+	return sim_electric_brake(s, INFINITY, v);
+}
+
+void ts_sim_figures(const struct ts_sim *s, struct ts_sim_figures *f)
+{
+	const struct sim_setup *su = s->su;
+	f->meff_kg = su->meff_kg;
+	f->efficiency = su->efficiency;
+	f->regen_eff = su->regen_eff;
+	f->aux_power_W = su->train->aux_power_W;
+	f->force_brake = su->force_brake;
+	f->cap_decel = su->cap_decel;
+	f->decel_mps2 = su->decel_mps2;
+	f->brake_force_N = su->brake_force_N;
+}
+
 /* ---- setup ---- */
 
 static void release_train_data(struct ts_sim *s);

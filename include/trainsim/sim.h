@@ -143,19 +143,47 @@ struct ts_sim_result {
 	struct ts_ceiling_piece *ceiling;
 };
 
+/** What a driver does over a stretch of advice (ts_advice). */
+enum ts_action {
+	TS_ACT_POWER, /* full effort up to the speed given, then hold it */
+	TS_ACT_HOLD,  /* hold the speed given (effort or brakes as the line needs) */
+	TS_ACT_COAST, /* no effort; brakes only to keep to the ceiling */
+	TS_ACT_BRAKE  /* the electric (regenerative) brake at its limit, down to the
+			 speed given, then coast; without one, coast */
+};
+const char *ts_action_name(enum ts_action a);
+
+/**
+ * One stretch of driver advice: from head position @from_m to @to_m (m,
+ * @from_m < @to_m), @action, with @speed_mps the speed to power up to or
+ * hold (power, hold: 0 means the ceiling), or the speed expected at @to_m
+ * (coast) or braked to (brake).  Everywhere the train keeps to the ceiling
+ * and brakes into lower limits and the stop as the braking curves ask.  A
+ * train above the speed of a power or hold stretch holds the speed it has.
+ */
+struct ts_advice {
+	double from_m, to_m;
+	enum ts_action action;
+	double speed_mps;
+};
+
 /**
  * How to drive one section between stops, for timetables with slack: speeds
  * capped at @cruise_mps (0: no cap) and at @ceiling_scale times the ceiling
  * (1: the ceiling itself), and from @coast_from_m on (INFINITY: never) no
  * traction: the train coasts, braking only to hold a limit downhill and into
- * the stop.
+ * the stop.  With @nadvice > 0 the section is driven by @advice instead
+ * (borrowed; stretches in order; where none applies, full effort), and
+ * @cruise_mps and @coast_from_m are not used.
  */
 struct ts_drive {
 	double cruise_mps;
 	double ceiling_scale;
 	double coast_from_m;
+	size_t nadvice;
+	const struct ts_advice *advice;
 };
-#define TS_DRIVE_INIT {0, 1, INFINITY}
+#define TS_DRIVE_INIT {0, 1, INFINITY, 0, NULL}
 
 /** Opaque run setup: the route's precomputed data and the integrator's memory. */
 struct ts_sim;
