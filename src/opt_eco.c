@@ -28,6 +28,7 @@
  * it takes less than the minimum-time drive, which it is otherwise. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
@@ -47,6 +48,7 @@ struct eco {
 	double p[2], T, E;
 	int ok;
 	char why[sizeof ((struct ts_err *)0)->msg]; /* why the last failed run failed */
+	struct ts_advice adv[2]; /* the advice of the last drive_from */
 };
 
 static enum ts_status drive_once(struct eco *q, const struct ts_drive *d, double *T, double *E,
@@ -85,11 +87,22 @@ static double coast_distance(const struct ts_train *t, double g, double v, doubl
 	return sum;
 }
 
-static void drive_from(const struct eco *q, const double *p, struct ts_drive *d)
+/* The drive of @p as advice: power up to v_c and hold it until s_c, then
+ * coast (the speed free to rise to the ceiling downhill) and brake. */
+static void drive_from(struct eco *q, const double *p, struct ts_drive *d)
 {
 	*d = (struct ts_drive)TS_DRIVE_INIT;
-	d->cruise_mps = q->v_lo + p[0] * (q->v_hi - q->v_lo);
-	d->coast_from_m = q->s0 + p[1] * (q->s1 - q->s0);
+	double vc = q->v_lo + p[0] * (q->v_hi - q->v_lo), sc = q->s0 + p[1] * (q->s1 - q->s0);
+	q->adv[0] = (struct ts_advice){q->s0, sc, TS_ACT_POWER, vc};
+	q->adv[1] = (struct ts_advice){sc, q->s1, TS_ACT_COAST, 0};
+	d->nadvice = 0;
+	if (sc > q->s0)
+		q->adv[d->nadvice++] = q->adv[0];
+	if (sc < q->s1)
+		q->adv[d->nadvice++] = q->adv[1];
+	d->advice = q->adv;
+	d->cruise_mps = vc;
+	d->coast_from_m = sc;
 }
 
 static int eco_eval(struct eco *q, const double *p)
@@ -192,7 +205,10 @@ static enum ts_status cobyla_drive(struct eco *q, const struct ts_eco_section *o
 {
 	struct ts_err *e = q->e;
 	double scheduled_s = q->scheduled_s;
-	const struct ts_drive *start = out->energy_mareco_J <= out->energy_linear_J &&
+	/* (quiet comparisons: a baseline without an answer is NAN) */
+	const struct ts_drive *start = !isnan(out->energy_mareco_J) &&
+						       !(isgreater(out->energy_mareco_J,
+								   out->energy_linear_J)) &&
 						       out->mareco.cruise_mps > 0
 					       ? &out->mareco
 					       : NULL;
@@ -250,6 +266,31 @@ static enum ts_status cobyla_drive(struct eco *q, const struct ts_eco_section *o
 	return TS_OK;
 }
 
+void ts_eco_section_release(struct ts_eco_section *s)
+{
+	free(s->advice);
+	memset(s, 0, sizeof *s);
+}
+
+/* The advice of @d copied into @out, its eco drive pointing at the copy. */
+static enum ts_status keep_advice(struct ts_eco_section *out, const struct ts_drive *d,
+				  struct ts_err *e)
+{
+	free(out->advice);
+	out->advice = NULL;
+	out->nadvice = 0;
+	out->eco = *d;
+	if (!d->nadvice)
+		return TS_OK;
+	out->advice = malloc(d->nadvice * sizeof *out->advice);
+	if (!out->advice)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory for the driver advice");
+	memcpy(out->advice, d->advice, d->nadvice * sizeof *out->advice);
+	out->nadvice = d->nadvice;
+	out->eco.advice = out->advice;
+	return TS_OK;
+}
+
 enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *route,
 				  const struct ts_train *train, size_t i, double scheduled_s,
 				  const struct ts_opt_opts *oo, struct ts_eco_section *out,
@@ -274,11 +315,14 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 	q.e_min_J = out->energy_minimum_J;
 	struct ts_drive fastest = TS_DRIVE_INIT;
 	out->eco = out->linear = out->mareco = fastest;
-	out->eco_s = out->linear_s = out->mareco_s = out->nlopt_s = out->minimum_s;
-	out->energy_eco_J = out->energy_linear_J = out->energy_mareco_J = out->energy_nlopt_J =
-		out->energy_minimum_J;
+	out->eco_s = out->minimum_s;
+	out->energy_eco_J = out->energy_minimum_J;
 	out->eco_method = "minimum";
 	if (!(scheduled_s > out->minimum_s + 0.5)) {
+		/* no slack: every way is the minimum-time drive */
+		out->linear_s = out->mareco_s = out->optimal_s = out->minimum_s;
+		out->energy_linear_J = out->energy_mareco_J = out->energy_optimal_J =
+			out->energy_minimum_J;
 		out->evaluations = q.evals;
 		return TS_OK;
 	}
@@ -295,11 +339,17 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 		q.v_hi = vtop;
 	q.v_lo = 0.2 * q.v_hi;
 
+	/* the baselines, NAN where none of its kind is on time */
+	out->linear_s = out->energy_linear_J = NAN;
+	out->mareco_s = out->energy_mareco_J = NAN;
+	out->optimal_s = out->energy_optimal_J = NAN;
 	/* (1) linear margin: speeds scaled by k, the smallest k on time */
 	struct heuristic h = {&q, train, 0};
 	if ((st = bisect_on_time(&h, linear_drive, 0.05, 1, 1e-6, &out->linear, &out->linear_s,
 				 &out->energy_linear_J)))
 		return st;
+	if (isnan(out->linear_s))
+		out->linear_why = "no scaling of the speeds arrives on time";
 	/* (2) cruise, then coast to half the cruise speed before the final
 	 * braking (distance from the level-track coasting curve); the lowest
 	 * cruise speed on time */
@@ -308,31 +358,34 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 	if ((st = bisect_on_time(&h, mareco_drive, q.v_lo, q.v_hi, 1e-4, &out->mareco,
 				 &out->mareco_s, &out->energy_mareco_J)))
 		return st;
-	/* (3) COBYLA over (cruise speed, coasting point), from the better heuristic */
+	if (isnan(out->mareco_s))
+		out->mareco_why = "no cruise speed with its coasting point arrives on time";
+	/* (3) the optimal drive */
 	double p[2];
 	if ((st = cobyla_drive(&q, out, oo, p)))
 		return st;
 	struct ts_drive nd;
 	drive_from(&q, p, &nd);
-	out->eco_method = "minimum";
-	out->energy_eco_J = out->energy_minimum_J;
 	if (q.ok && q.T <= scheduled_s) {
-		out->nlopt_s = q.T;
-		out->energy_nlopt_J = q.E;
+		out->optimal_s = q.T;
+		out->energy_optimal_J = q.E;
+	} else {
+		out->optimal_why = "no drive found on time";
 	}
 	struct {
 		const char *name;
 		double T, E;
-		struct ts_drive d;
-	} cand[3] = {{"nlopt", out->nlopt_s, out->energy_nlopt_J, nd},
-		     {"linear", out->linear_s, out->energy_linear_J, out->linear},
-		     {"mareco", out->mareco_s, out->energy_mareco_J, out->mareco}};
+		const struct ts_drive *d;
+	} cand[3] = {{"optimal", out->optimal_s, out->energy_optimal_J, &nd},
+		     {"linear", out->linear_s, out->energy_linear_J, &out->linear},
+		     {"mareco", out->mareco_s, out->energy_mareco_J, &out->mareco}};
 	for (int k = 0; k < 3; k++)
-		if (cand[k].T <= scheduled_s && cand[k].E < out->energy_eco_J) {
+		if (!isnan(cand[k].T) && cand[k].T <= scheduled_s && cand[k].E < out->energy_eco_J) {
 			out->eco_method = cand[k].name;
 			out->energy_eco_J = cand[k].E;
 			out->eco_s = cand[k].T;
-			out->eco = cand[k].d;
+			if ((st = keep_advice(out, cand[k].d, e)))
+				return st;
 		}
 	out->evaluations = q.evals;
 	return TS_OK;

@@ -87,6 +87,8 @@ int sim_roots(double t, const double *y, double *g, void *data)
 		g[G_1] = v - s->ceiling_mps;
 		g[G_2] = v * v - sim_envelope(s, x);
 		g[G_3] = v - STALL_SPEED_MPS;
+		if (s->ebrake) /* the brake stretch's speed reached */
+			g[G_KINK] = v - s->ebrake_floor_mps;
 		break;
 	case TS_REG_HOLD: {
 		struct fstate f;
@@ -160,7 +162,7 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 	row->s_m = u->y[Y_S];
 	row->v_mps = v;
 	row->a_mps2 = f.a;
-	row->regime = reg;
+	row->regime = reg == TS_REG_COAST && s->ebrake ? TS_REG_BRAKE : reg;
 	row->effort_N = f.F;
 	row->brake_N = f.Fb;
 	row->w_train_permille = f.w_train;
@@ -250,6 +252,37 @@ static void note_failure(struct run *u, int *flag, double x, double grad, double
 	u->r->failed_has_N = has;
 }
 
+/* Driven by advice: the stretch at the head sets where traction is
+ * allowed (coast_x), a cap on the speed (a power or hold stretch: its
+ * speed, or the speed the train has if that is higher), the electric brake
+ * in a brake stretch above its speed, and an event where it ends. */
+static void advise(struct ts_sim *s, double x, double v)
+{
+	const struct ts_drive *d = s->drive;
+	while (s->adv_k < d->nadvice && d->advice[s->adv_k].to_m <= x + 1e-9)
+		s->adv_k++;
+	const struct ts_advice *a = s->adv_k < d->nadvice && d->advice[s->adv_k].from_m <= x + 1e-9
+					    ? &d->advice[s->adv_k] : NULL;
+	s->coast_x = INFINITY;
+	s->adv_end = a ? a->to_m : s->adv_k < d->nadvice ? d->advice[s->adv_k].from_m : INFINITY;
+	int eb = 0;
+	if (a && (a->action == TS_ACT_POWER || a->action == TS_ACT_HOLD)) {
+		double cap = a->speed_mps > 0 ? a->speed_mps : INFINITY;
+		if (v > cap)
+			cap = v;
+		if (cap < s->ceiling_mps)
+			s->ceiling_mps = cap;
+	} else if (a) {
+		s->coast_x = a->from_m < x ? a->from_m : x;
+		eb = a->action == TS_ACT_BRAKE && s->floor_hit != s->adv_k + 1 &&
+		     v > a->speed_mps && sim_electric_brake(s, INFINITY, v) > 0;
+		s->ebrake_floor_mps = a->speed_mps;
+	}
+	if (eb != s->ebrake)
+		s->end_valid = 0;
+	s->ebrake = eb;
+}
+
 /* Choose the regime at the current state; may snap v onto the ceiling.
  * @hint forces the regime a closed-form phase ended into (-1: none). */
 static enum ts_status decide(struct run *u, const char *stop, int hint, struct ts_err *e)
@@ -260,7 +293,9 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	s->ceiling_mps = ts_profile_at(&s->su->tk.ceiling, x);
 	if (s->drive) {
 		s->ceiling_mps *= s->drive->ceiling_scale;
-		if (s->drive->cruise_mps > 0 && s->drive->cruise_mps < s->ceiling_mps)
+		if (s->drive->nadvice)
+			advise(s, x, v);
+		else if (s->drive->cruise_mps > 0 && s->drive->cruise_mps < s->ceiling_mps)
 			s->ceiling_mps = s->drive->cruise_mps;
 	}
 	/* braking on a curve goes on until its target is passed */
@@ -301,6 +336,8 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 	size_t k = ts_track_next_event(&s->su->tk, x + 1e-9);
 	s->next_x = k < s->su->tk.nevents && s->su->tk.events[k] < s->seg_end ? s->su->tk.events[k]
 									      : s->seg_end;
+	if (s->adv_end > x + 1e-9 && s->adv_end < s->next_x)
+		s->next_x = s->adv_end;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
 		s->reg = x >= s->coast_x - 1e-9 ? TS_REG_COAST : TS_REG_ACCEL;
@@ -969,6 +1006,8 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 		return ts_err_set(e, TS_ERR_PHYSICS, "train stalls at %s on %.1f permille: %s",
 				  sf.where, sf.w_grad, needs);
 	}
+	if (info[G_KINK] && s->reg == TS_REG_COAST && s->ebrake)
+		s->floor_hit = s->adv_k + 1; /* coast on for the rest of the stretch */
 	if (info[G_EVENT] && !*at_end) {
 		*at_end = s->next_x >= s->seg_end;
 		u->y[Y_S] = s->next_x;
@@ -992,6 +1031,10 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 	const struct ts_route *rt = s->su->route;
 	s->seg_end = rt->stops[i + 1].at_m;
 	s->coast_x = s->drive ? s->drive->coast_from_m : INFINITY;
+	s->adv_k = 0;
+	s->adv_end = INFINITY;
+	s->ebrake = 0;
+	s->floor_hit = 0;
 	if (!s->su->force_brake)
 		sim_scale_targets(s, s->drive ? s->drive->ceiling_scale : 1);
 	s->armed = 0;

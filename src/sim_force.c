@@ -22,6 +22,9 @@
  *                  - W would ask more, F_b = F_B and dv/dt = -(F_B + W)/m_eff
  *                  (a lower deceleration on a descent: the train brakes
  *                  earlier, and the run reports where)
+ *     coast        F = F_b = 0; driven by advice in a brake stretch, the
+ *                  electric brake at its limit: F_b = min(F_regen,
+ *                  P_regen/v, the service braking force)
  *
  * The electric share of a braking force F_b is min(F_b, F_regen, P_regen/v). */
 #include <math.h>
@@ -156,6 +159,18 @@ void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct
 		break;
 	}
 	case TS_REG_COAST:
+		if (s->ebrake) {
+			/* advice: the electric brake at its limit, never more than
+			 * service braking would ask */
+			double fe = sim_electric_brake(s, INFINITY, v);
+			double need = s->su->force_brake ? s->su->brake_force_N
+							 : s->su->meff_kg * s->su->decel_mps2 - W;
+			f->Fb = fe < need ? fe : need > 0 ? need : 0;
+			f->a = -(f->Fb + W) / s->su->meff_kg;
+			break;
+		}
+		f->a = -W / s->su->meff_kg;
+		break;
 	case TS_REG_DWELL:
 	default:
 		f->a = reg == TS_REG_DWELL ? 0 : -W / s->su->meff_kg;

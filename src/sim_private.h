@@ -112,6 +112,15 @@ struct ts_sim {
 	double kink_lo, kink_hi; /* the smooth piece of the current phase */
 	const struct ts_drive *drive; /* how the current section is driven (NULL: fastest) */
 	double coast_x;       /* coasting from here on (INFINITY: never) */
+	/* driven by advice (drive->nadvice): the stretch at the head, where it
+	 * ends (an event), and in a brake stretch the electric brake at its
+	 * limit (ebrake, a coast with that braking force) down to ebrake_floor;
+	 * floor_hit is 1 + the stretch whose floor was reached */
+	size_t adv_k;
+	double adv_end;
+	int ebrake;
+	double ebrake_floor_mps;
+	size_t floor_hit;
 	double kmin_scale;    /* the ceiling scale target_kmin was made for */
 	int end_open;         /* the current section runs through its end */
 

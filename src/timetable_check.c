@@ -22,6 +22,8 @@
 
 void ts_timetable_check_release(struct ts_tt_check *c)
 {
+	for (size_t i = 0; c->sections && i < c->nsections; i++)
+		ts_eco_section_release(&c->sections[i].eco);
 	free(c->sections);
 	free(c->drives);
 	free(c->minimum_arrival_s);

@@ -110,20 +110,32 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 				    double min_mps, const struct ts_opt_opts *oo,
 				    struct ts_maxgrade_result *res, struct ts_err *e);
 
-/** Energy-efficient driving of one section with slack. */
+/** Energy-efficient driving of one section with slack.  Caller-owned;
+ * release with ts_eco_section_release. */
 struct ts_eco_section {
 	double scheduled_s;
 	double minimum_s, energy_minimum_J;
-	double eco_s, energy_eco_J;         /* the best of the three below */
-	struct ts_drive eco;
-	const char *eco_method;             /* "nlopt", "linear", "mareco" or "minimum" */
+	double eco_s, energy_eco_J;         /* the best of the ways below */
+	struct ts_drive eco;                /* with optimal: eco.advice is @advice */
+	const char *eco_method;             /* "optimal", "linear", "mareco" or "minimum" */
+	/* The baselines: NAN, with @*_why saying why, where no drive of the kind
+	 * arrives on time */
 	double linear_s, energy_linear_J;   /* all speeds scaled down until the slack is used */
 	struct ts_drive linear;
+	const char *linear_why;
 	double mareco_s, energy_mareco_J;   /* cruise, then coast; cruise speed bisected */
 	struct ts_drive mareco;
-	double nlopt_s, energy_nlopt_J;     /* cruise speed and coasting point by COBYLA */
+	const char *mareco_why;
+	/* the optimal drive (optimal control of the model) as driver advice, and
+	 * its own figures (NAN where it found none on time, @optimal_why) */
+	double optimal_s, energy_optimal_J;
+	const char *optimal_why;
+	size_t nadvice;
+	struct ts_advice *advice;           /* owned */
 	int evaluations;                    /* section simulations in all */
 };
+/** Free what @s holds (its advice) and zero it; a zeroed struct is allowed. */
+void ts_eco_section_release(struct ts_eco_section *s);
 
 /**
  * Drive section @i of @sim's route so that it takes at most @scheduled_s

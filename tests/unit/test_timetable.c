@@ -66,10 +66,14 @@ static void eco_checks(const char *file, int *infeasible_seen)
 			CHECK(!strcmp(r.eco_method, "minimum"), "infeasible: method %s", r.eco_method);
 			continue;
 		}
-		CHECK(r.energy_eco_J <= r.energy_linear_J * (1 + 1e-12),
+		/* a baseline that found no drive on time says so (NAN and why) */
+		CHECK(isnan(r.energy_linear_J) == (r.linear_why != NULL) &&
+			      isnan(r.energy_mareco_J) == (r.mareco_why != NULL),
+		      "%s section %zu: a baseline without an answer says why", file, i);
+		CHECK(isnan(r.energy_linear_J) || r.energy_eco_J <= r.energy_linear_J * (1 + 1e-12),
 		      "%s section %zu: eco %.3f kWh <= linear %.3f kWh", file, i,
 		      r.energy_eco_J / 3.6e6, r.energy_linear_J / 3.6e6);
-		CHECK(r.energy_eco_J <= r.energy_mareco_J * (1 + 1e-12),
+		CHECK(isnan(r.energy_mareco_J) || r.energy_eco_J <= r.energy_mareco_J * (1 + 1e-12),
 		      "%s section %zu: eco %.3f kWh <= mareco %.3f kWh", file, i,
 		      r.energy_eco_J / 3.6e6, r.energy_mareco_J / 3.6e6);
 		CHECK(r.energy_eco_J <= r.energy_minimum_J, "eco no worse than minimum time");
@@ -77,15 +81,16 @@ static void eco_checks(const char *file, int *infeasible_seen)
 		      r.eco_s, sched);
 		CHECK(r.eco_s >= sched - 1, "%s section %zu: within 1 s of the schedule (%.3f of %.3f s)",
 		      file, i, r.eco_s, sched);
-		CHECK(r.linear_s <= sched + 1e-9 && r.mareco_s <= sched + 1e-9, "heuristics on time");
+		CHECK(!isgreater(r.linear_s, sched + 1e-9) && !isgreater(r.mareco_s, sched + 1e-9),
+		      "heuristics on time");
 		/* the regional service has 5 to 10 % of slack in every section: the
 		 * optimizer, started from the better heuristic, must end below both
 		 * (it once ended a few milliseconds late on the constraint's
 		 * boundary, was rejected, and the heuristic stood) */
 		if (strstr(file, "regional_demo"))
-			CHECK(!strcmp(r.eco_method, "nlopt") &&
-				      r.energy_eco_J < r.energy_linear_J &&
-				      r.energy_eco_J < r.energy_mareco_J,
+			CHECK(!strcmp(r.eco_method, "optimal") &&
+				      !isgreaterequal(r.energy_eco_J, r.energy_linear_J) &&
+				      !isgreaterequal(r.energy_eco_J, r.energy_mareco_J),
 			      "%s section %zu: COBYLA improves on both heuristics (%s: %.3f kWh, "
 			      "linear %.3f, mareco %.3f)", file, i, r.eco_method, r.energy_eco_J / 3.6e6,
 			      r.energy_linear_J / 3.6e6, r.energy_mareco_J / 3.6e6);
@@ -379,7 +384,7 @@ static void flat_saving(void)
 	       "eco %.4f km/h, %.2f m, %.6f kWh; minimum %.6f kWh (reference %.6f)\n", vc * 3.6,
 	       xc, E_opt / 3.6e6, r.eco.cruise_mps * 3.6, r.eco.coast_from_m, r.energy_eco_J / 3.6e6,
 	       r.energy_minimum_J / 3.6e6, E_min / 3.6e6);
-	CHECK(!strcmp(r.eco_method, "nlopt"), "COBYLA's drive is the best (%s)", r.eco_method);
+	CHECK(!strcmp(r.eco_method, "optimal"), "the optimal drive is the best (%s)", r.eco_method);
 	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-6, "eco energy: the reference optimum");
 	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 3e-6, 0,
 		   "the saving: the reference's 16.516 %");
