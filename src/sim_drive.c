@@ -734,7 +734,7 @@ struct hermite {
 	double x0, x1, v0, v1, a0, a1, H;
 };
 
-static void hermite_at(const struct hermite *c, double r, double *x, double *v)
+static inline void hermite_at(const struct hermite *c, double r, double *x, double *v)
 {
 	double r2 = r * r, r3 = r2 * r;
 	double h00 = 2 * r3 - 3 * r2 + 1, h10 = r3 - 2 * r2 + r;
