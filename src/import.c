@@ -156,15 +156,9 @@ static void mark(struct lmap *lm, const struct ts_buf *b, const struct ts_ynode 
 		lm->line += b->data[lm->counted] == '\n';
 	if (lm->n && lm->m[lm->n - 1].line == lm->line)
 		lm->n--;
-	if (lm->n == lm->cap) {
-		size_t nc = lm->cap ? 2 * lm->cap : 64;
-		struct lmark *nm = realloc(lm->m, nc * sizeof *nm);
-		if (!nm) {
-			lm->failed = 1;
-			return;
-		}
-		lm->m = nm;
-		lm->cap = nc;
+	if (TS_GROW(lm->m, lm->cap, lm->n + 1, 64)) {
+		lm->failed = 1;
+		return;
 	}
 	lm->m[lm->n++] = (struct lmark){lm->line, n->line, n->col};
 }

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "grow.h"
 #include "trainsim/trainsim.h"
 #include "trainsim/output.h"
 
@@ -27,6 +28,7 @@ struct ts_ynode {
 	char *str;                 /* scalar text (TS_Y_SCALAR) */
 	int quoted;                /* a quoted scalar: its text starts one column later */
 	size_t n;                  /* items; a map holds key, value, key, value ... */
+	size_t cap;                /* room for items */
 	struct ts_ynode **items;
 };
 

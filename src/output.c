@@ -28,16 +28,10 @@ void ts_buf_printf(struct ts_buf *b, const char *fmt, ...)
 			b->len += (size_t)n;
 			return;
 		}
-		size_t nc = b->cap ? b->cap * 2 : 1024;
-		while (nc - b->len <= (size_t)n)
-			nc *= 2;
-		char *nd = realloc(b->data, nc);
-		if (!nd) {
+		if (TS_GROW(b->data, b->cap, b->len + (size_t)n + 1, 1024)) {
 			b->failed = 1;
 			return;
 		}
-		b->data = nd;
-		b->cap = nc;
 	}
 }
 

@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "trainsim/physics.h"
 #include "trainsim/pitch_static.h"
 
@@ -229,14 +230,8 @@ static int kink_shows(const struct ts_vehicle *u, const struct ts_phys_opts *o, 
 
 static int push_speed(double **a, size_t *n, size_t *cap, double v)
 {
-	if (*n == *cap) {
-		size_t nc = *cap ? 2 * *cap : 32;
-		double *na = realloc(*a, nc * sizeof *na);
-		if (!na)
-			return -1;
-		*a = na;
-		*cap = nc;
-	}
+	if (TS_GROW(*a, *cap, *n + 1, 32))
+		return -1;
 	(*a)[(*n)++] = v;
 	return 0;
 }

@@ -249,14 +249,8 @@ enum ts_status ts_pitch_history_add(struct ts_pitch_history *h, const struct ts_
 	if (!(sg->t1_s >= sg->t0_s) || (h->n && !(sg->t0_s >= h->seg[h->n - 1].t1_s)))
 		return ts_err_set(e, TS_ERR_INPUT, "force history: a piece at %.6g s is out of order",
 				  sg->t0_s);
-	if (h->n == h->cap) {
-		size_t nc = h->cap ? 2 * h->cap : 256;
-		struct ts_pitch_segment *ns = realloc(h->seg, nc * sizeof *ns);
-		if (!ns)
-			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-		h->seg = ns;
-		h->cap = nc;
-	}
+	if (TS_GROW(h->seg, h->cap, h->n + 1, 256))
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	h->seg[h->n++] = *sg;
 	return TS_OK;
 }

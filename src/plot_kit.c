@@ -415,17 +415,9 @@ static int sink_put(struct sink *k, const void *data, size_t len)
 {
 	if (k->nomem)
 		return -1;
-	if (k->len + len > k->cap) {
-		size_t nc = k->cap ? 2 * k->cap : 65536;
-		while (nc < k->len + len)
-			nc *= 2;
-		unsigned char *nb = realloc(k->buf, nc);
-		if (!nb) {
-			k->nomem = 1;
-			return -1;
-		}
-		k->buf = nb;
-		k->cap = nc;
+	if (TS_GROW(k->buf, k->cap, k->len + len, 65536)) {
+		k->nomem = 1;
+		return -1;
 	}
 	memcpy(k->buf + k->len, data, len);
 	k->len += len;
@@ -461,15 +453,9 @@ static int svg_renumbered(const struct sink *k, struct sink *out)
 		while (m < nseen && seen[m] != id)
 			m++;
 		if (m == nseen) {
-			if (nseen == capseen) {
-				size_t nc = capseen ? 2 * capseen : 16;
-				unsigned long *ns = realloc(seen, nc * sizeof *ns);
-				if (!ns) {
-					out->nomem = 1;
-					break;
-				}
-				seen = ns;
-				capseen = nc;
+			if (TS_GROW(seen, capseen, nseen + 1, 16)) {
+				out->nomem = 1;
+				break;
 			}
 			seen[nseen++] = id;
 		}

@@ -78,14 +78,8 @@ static const struct csvprof csv_limit = {"speed limit", {"limit_kmh", "limit_mps
 static enum ts_status push_piece(struct ts_piece **p, size_t *n, size_t *cap, double from,
 				 double v, struct ts_err *e)
 {
-	if (*n == *cap) {
-		size_t nc = *cap ? 2 * *cap : 64;
-		struct ts_piece *np = realloc(*p, nc * sizeof *np);
-		if (!np)
-			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-		*p = np;
-		*cap = nc;
-	}
+	if (TS_GROW(*p, *cap, *n + 1, 64))
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	(*p)[*n].from_m = from;
 	(*p)[*n].value = v;
 	(*n)++;

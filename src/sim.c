@@ -368,17 +368,9 @@ static void append_rows(struct run *g, const struct ts_sim_result *loc, double t
 	struct ts_sim_result *r = g->r;
 	if (!loc->ntrace || g->failed_alloc)
 		return;
-	if (r->ntrace + loc->ntrace > g->trace_cap) {
-		size_t nc = g->trace_cap ? g->trace_cap : 1024;
-		while (nc < r->ntrace + loc->ntrace)
-			nc *= 2;
-		struct ts_trace_row *nt = realloc(r->trace, nc * sizeof *nt);
-		if (!nt) {
-			g->failed_alloc = 1;
-			return;
-		}
-		r->trace = nt;
-		g->trace_cap = nc;
+	if (TS_GROW(r->trace, g->trace_cap, r->ntrace + loc->ntrace, 1024)) {
+		g->failed_alloc = 1;
+		return;
 	}
 	for (size_t k = 0; k < loc->ntrace; k++) {
 		struct ts_trace_row *row = &r->trace[r->ntrace++];

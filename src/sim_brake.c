@@ -71,19 +71,12 @@ void sim_cv_fetch(const struct ts_sim *s, double *y)
 static int curve_push(struct bcurve *c, double x, double v, double a)
 {
 	if (c->n == c->cap) {
-		size_t nc = c->cap ? 2 * c->cap : 64;
-		double *ns = realloc(c->s, nc * sizeof *ns);
-		if (ns)
-			c->s = ns;
-		double *nq = realloc(c->q, nc * sizeof *nq);
-		if (nq)
-			c->q = nq;
-		double *nd = realloc(c->dq, nc * sizeof *nd);
-		if (nd)
-			c->dq = nd;
-		if (!ns || !nq || !nd)
+		/* three arrays of one capacity: it changes once all three have grown */
+		size_t cs = c->cap, cq = c->cap, cd = c->cap;
+		if (TS_GROW(c->s, cs, c->n + 1, 64) || TS_GROW(c->q, cq, c->n + 1, 64) ||
+		    TS_GROW(c->dq, cd, c->n + 1, 64))
 			return -1;
-		c->cap = nc;
+		c->cap = cs;
 	}
 	c->s[c->n] = x;
 	c->q[c->n] = v * v;
@@ -237,14 +230,8 @@ enum ts_status sim_build_curves(struct ts_sim *s, struct ts_err *e)
 				if (!(vt * vt < sim_curve_q(s, later, xt)))
 					continue;
 			}
-			if (s->own->ncurves == cap) {
-				size_t nc = cap ? 2 * cap : 16;
-				struct bcurve *n = realloc(s->own->curves, nc * sizeof *n);
-				if (!n)
-					return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-				s->own->curves = n;
-				cap = nc;
-			}
+			if (TS_GROW(s->own->curves, cap, s->own->ncurves + 1, 16))
+				return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 			struct bcurve *bc = &s->own->curves[s->own->ncurves++];
 			memset(bc, 0, sizeof *bc);
 			bc->x_t = xt;

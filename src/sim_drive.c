@@ -143,15 +143,9 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 
 	if (!s->su->o.record || u->failed_alloc)
 		return;
-	if (r->ntrace == u->trace_cap) {
-		size_t nc = u->trace_cap ? 2 * u->trace_cap : 1024;
-		struct ts_trace_row *nt = realloc(r->trace, nc * sizeof *nt);
-		if (!nt) {
-			u->failed_alloc = 1;
-			return;
-		}
-		r->trace = nt;
-		u->trace_cap = nc;
+	if (TS_GROW(r->trace, u->trace_cap, r->ntrace + 1, 1024)) {
+		u->failed_alloc = 1;
+		return;
 	}
 	struct fstate f;
 	sim_forces(s, reg, u->y[Y_S], v, &f);

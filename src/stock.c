@@ -112,14 +112,9 @@ size_t ts_stock_ids(const struct ts_stock *s, char ***ids)
 			size_t l = strlen(de->d_name);
 			if (l <= 5 || strcmp(de->d_name + l - 5, ".yaml"))
 				continue;
-			if (n == cap) {
-				cap = cap ? 2 * cap : 16;
-				char **nl = realloc(list, cap * sizeof *nl);
-				if (!nl) {
-					full = 1;
-					break;
-				}
-				list = nl;
+			if (TS_GROW(list, cap, n + 1, 16)) {
+				full = 1;
+				break;
 			}
 			if (!(list[n] = strndup(de->d_name, l - 5)))
 				full = 1;

@@ -275,14 +275,8 @@ static enum ts_status add_events(double **ev, size_t *n, size_t *cap, const stru
 			double x = p->x[k] + (rear ? L : 0);
 			if (x >= length)
 				continue;
-			if (*n == *cap) {
-				size_t nc = *cap ? 2 * *cap : 256;
-				double *ne = realloc(*ev, nc * sizeof *ne);
-				if (!ne)
-					return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-				*ev = ne;
-				*cap = nc;
-			}
+			if (TS_GROW(*ev, *cap, *n + 1, 256))
+				return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 			(*ev)[(*n)++] = x;
 		}
 	return TS_OK;

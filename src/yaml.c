@@ -82,16 +82,14 @@ enum ts_status ts_read_file(const char *path, char **out, size_t *len, struct ts
 		st = ts_err_set(e, TS_ERR_NOMEM, "%s: out of memory", path);
 	while (!st) {
 		if (n + 1 >= cap) {
-			char *nb = cap >= (size_t)TS_MAX_FILE_BYTES ? NULL : realloc(buf, cap * 2);
+			/* room for one more byte than now and the final NUL */
 			if (cap >= (size_t)TS_MAX_FILE_BYTES)
 				st = ts_err_set(e, TS_ERR_INPUT, "%s: file is larger than %ld MiB", path,
 						TS_MAX_FILE_BYTES / (1024 * 1024));
-			else if (!nb)
+			else if (TS_GROW(buf, cap, n + 2, 4096))
 				st = ts_err_set(e, TS_ERR_NOMEM, "%s: out of memory", path);
 			if (st)
 				break;
-			buf = nb;
-			cap *= 2;
 		}
 		ssize_t got = read(fd, buf + n, cap - 1 - n);
 		if (got < 0 && errno == EINTR)
@@ -137,15 +135,8 @@ void ts_ydoc_free(struct ts_ydoc *d)
 
 static int push(struct ts_ynode *parent, struct ts_ynode *child)
 {
-	/* the capacity doubles whenever the count reaches a power of two, so a
-	 * long list is not reallocated at every item */
-	size_t n = parent->n;
-	if ((n & (n - 1)) == 0) {
-		struct ts_ynode **it = realloc(parent->items, (n ? 2 * n : 1) * sizeof *it);
-		if (!it)
-			return -1;
-		parent->items = it;
-	}
+	if (TS_GROW(parent->items, parent->cap, parent->n + 1, 1))
+		return -1;
 	parent->items[parent->n++] = child;
 	return 0;
 }

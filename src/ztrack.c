@@ -270,16 +270,11 @@ struct knots {
 static enum ts_status push_knot(struct knots *k, double s, double z, struct ts_err *e)
 {
 	if (k->n == k->cap) {
-		size_t nc = k->cap ? 2 * k->cap : 256;
-		double *ns = realloc(k->s, nc * sizeof *ns);
-		if (!ns)
+		/* two arrays of one capacity: it changes once both have grown */
+		size_t cs = k->cap, cz = k->cap;
+		if (TS_GROW(k->s, cs, k->n + 1, 256) || TS_GROW(k->z, cz, k->n + 1, 256))
 			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-		k->s = ns;
-		double *nz = realloc(k->z, nc * sizeof *nz);
-		if (!nz)
-			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-		k->z = nz;
-		k->cap = nc;
+		k->cap = cs;
 	}
 	k->s[k->n] = s;
 	k->z[k->n] = z;
