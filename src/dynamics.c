@@ -22,8 +22,6 @@
 #include "ode.h"
 #include "trainsim/dynamics.h"
 
-#define PI 3.14159265358979323846
-
 const struct ts_range ts_track_ranges[3] = {
 	{"ballast resonance", 40, 140},
 	{"railpad resonance", 100, 500},
@@ -97,7 +95,7 @@ enum ts_status ts_dyn_modes(const struct ts_suspension *s, struct ts_mode out[2]
 			big = -big;
 		o->shape_z_m = z / big;
 		o->shape_chi_rad = chi / big;
-		o->f_hz = w2[k] > 0 ? sqrt(w2[k]) / (2 * PI) : 0;
+		o->f_hz = w2[k] > 0 ? sqrt(w2[k]) / (2 * TS_PI) : 0;
 		o->fd_hz = o->f_hz;
 		o->damping_ratio = 0;
 	}
@@ -108,12 +106,12 @@ enum ts_status ts_dyn_modes(const struct ts_suspension *s, struct ts_mode out[2]
 		double complex r[4];
 		quartic_roots(c, r);
 		for (int k = 0; k < 2; k++) {
-			double wn = 2 * PI * out[k].f_hz, best = INFINITY;
+			double wn = 2 * TS_PI * out[k].f_hz, best = INFINITY;
 			for (int i = 0; i < 4; i++) {
 				double dist = fabs(cabs(r[i]) - wn);
 				if (cimag(r[i]) >= 0 && dist < best) {
 					best = dist;
-					out[k].fd_hz = fabs(cimag(r[i])) / (2 * PI);
+					out[k].fd_hz = fabs(cimag(r[i])) / (2 * TS_PI);
 					out[k].damping_ratio = cabs(r[i]) > 0 ? -creal(r[i]) / cabs(r[i]) : 1;
 				}
 			}
@@ -480,7 +478,7 @@ enum ts_status ts_dyn_respond(const struct ts_suspension *s, enum ts_dof_model m
 		if (fabs(acc[0]) > out->body_acc_max_mps2)
 			out->body_acc_max_mps2 = fabs(acc[0]);
 		if (k > nsamp - nlast) {
-			double ph = 2 * PI * (from_m + v * t) / p->wavelength_m;
+			double ph = 2 * TS_PI * (from_m + v * t) / p->wavelength_m;
 			fa += yy[0] * sin(ph);
 			fb += yy[0] * cos(ph);
 		}
@@ -659,7 +657,7 @@ static void contact(const struct tally *ty, const struct series *s, double y, do
 static double highest_mode_hz(const struct ts_suspension *s, enum ts_dof_model model, double m1)
 {
 	if (model == TS_DOF_1)
-		return sqrt(s->k1_N_per_m / m1) / (2 * PI);
+		return sqrt(s->k1_N_per_m / m1) / (2 * TS_PI);
 	struct ts_mode md[2];
 	struct ts_err e;
 	ts_err_init(&e);

@@ -19,6 +19,9 @@
  * hostile file near 100 MB; a longer profile belongs in a CSV file */
 #define TS_MAX_NODES 1000000
 
+/* pi to more digits than a double holds (C11 has no M_PI) */
+#define TS_PI 3.14159265358979323846
+
 enum ts_ykind { TS_Y_SCALAR, TS_Y_SEQ, TS_Y_MAP };
 
 /** One node of a parsed YAML document; positions count from 1. */

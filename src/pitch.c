@@ -72,7 +72,6 @@
 #include "ode.h"
 #include "trainsim/pitch.h"
 
-#define PI 3.14159265358979323846
 #define ATOL 1e-12                 /* m, rad, m/s, rad/s: far below any response */
 #define MAX_STEPS_TOTAL 50000000L  /* the whole history */
 
@@ -222,7 +221,7 @@ enum ts_status ts_pitch_modes(const struct ts_suspension *s, struct ts_pitch_mod
 		if (q[lead] < 0)
 			norm = -norm;
 		out[k].name = names[big];
-		out[k].f_hz = sqrt(w2[c] > 0 ? w2[c] : 0) / (2 * PI);
+		out[k].f_hz = sqrt(w2[c] > 0 ? w2[c] : 0) / (2 * TS_PI);
 		for (int i = 0; i < 3; i++)
 			out[k].shape[i] = q[i] / norm;
 	}
@@ -346,13 +345,13 @@ struct eval {
 static double zt3(const struct ts_track_profile *p, double s)
 {
 	if (p->kind == TS_ZT_SINE) {
-		double k = 2 * PI / p->wavelength_m;
+		double k = 2 * TS_PI / p->wavelength_m;
 		return -p->amplitude_m * k * k * k * cos(k * s);
 	}
 	double x = s - p->dip_at_m, L = p->dip_length_m;
 	if (x < 0 || x > L)
 		return 0;
-	double k = 2 * PI / L;
+	double k = 2 * TS_PI / L;
 	return p->dip_depth_m / 2 * k * k * k * sin(k * x);
 }
 

@@ -276,7 +276,7 @@ void ts_pk_ylabel(cairo_t *cr, const struct ts_pk_axes *a, double dx, const char
 	ts_pk_rgb(cr, PK_RGB_TEXT);
 	cairo_save(cr);
 	cairo_translate(cr, a->x0 - dx, (a->y0 + a->y1) / 2);
-	cairo_rotate(cr, -PK_PI / 2);
+	cairo_rotate(cr, -TS_PI / 2);
 	ts_pk_text(cr, 0, 0, 0.5, 0.5, s);
 	cairo_restore(cr);
 }
@@ -287,7 +287,7 @@ void ts_pk_ylabel_right(cairo_t *cr, const struct ts_pk_axes *a, double dx, cons
 	ts_pk_rgb(cr, PK_RGB_TEXT);
 	cairo_save(cr);
 	cairo_translate(cr, a->x1 + dx, (a->y0 + a->y1) / 2);
-	cairo_rotate(cr, PK_PI / 2);
+	cairo_rotate(cr, TS_PI / 2);
 	ts_pk_text(cr, 0, 0, 0.5, 0.5, s);
 	cairo_restore(cr);
 }
@@ -304,7 +304,7 @@ void ts_pk_title(cairo_t *cr, double x, double w, const char *head, const char *
 
 void ts_pk_circle(cairo_t *cr, double x, double y, double r_px, unsigned colour, double width_px)
 {
-	cairo_arc(cr, x, y, r_px, 0, 2 * PK_PI);
+	cairo_arc(cr, x, y, r_px, 0, 2 * TS_PI);
 	ts_pk_rgb(cr, PK_RGB_WHITE);
 	cairo_fill_preserve(cr);
 	ts_pk_rgb(cr, colour);

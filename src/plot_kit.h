@@ -21,7 +21,6 @@
 
 #define PK_FONT "DejaVu Sans"
 #define PK_PERMILLE "\xe2\x80\xb0" /* U+2030 in UTF-8 */
-#define PK_PI 3.14159265358979323846
 
 /* Sizes every picture uses, in px (pt in PDF) */
 #define PK_FONT_LABEL_PX 12     /* tick labels, legends, names and labels on the data */

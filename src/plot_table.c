@@ -106,7 +106,7 @@ static void start_stretches(cairo_t *cr, const struct ts_pk_axes *a,
 		cairo_stroke(cr);
 		for (size_t k = i; k <= b; k++) {
 			cairo_arc(cr, ts_pk_ax_x(a, s->x[k]), ts_pk_ax_y(a, s->y[k]), START_DISC_PX, 0,
-				  2 * PK_PI);
+				  2 * TS_PI);
 			cairo_fill(cr);
 		}
 		i = b + 1;

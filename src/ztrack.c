@@ -25,7 +25,6 @@
 #include "internal.h"
 #include "trainsim/ztrack.h"
 
-#define PI 3.14159265358979323846
 /* knots beyond the asked-for span of a random profile, so that the natural
  * end conditions (z'' = 0) do not reach it: the spline's response to an end
  * falls by 2 - sqrt(3) = 0.27 a knot, to 1e-36 over 64 */
@@ -50,13 +49,13 @@ double ts_zt(const struct ts_track_profile *p, double s, int d)
 	if (p->kind == TS_ZT_TABLE)
 		return ts_zt_table_eval(p->table, s, d);
 	if (p->kind == TS_ZT_SINE) {
-		double k = 2 * PI / p->wavelength_m, a = p->amplitude_m;
+		double k = 2 * TS_PI / p->wavelength_m, a = p->amplitude_m;
 		return d == 0 ? a * sin(k * s) : d == 1 ? a * k * cos(k * s) : -a * k * k * sin(k * s);
 	}
 	double x = s - p->dip_at_m, L = p->dip_length_m, D = p->dip_depth_m;
 	if (x < 0 || x > L)
 		return 0;
-	double k = 2 * PI / L;
+	double k = 2 * TS_PI / L;
 	return d == 0 ? -D / 2 * (1 - cos(k * x)) : d == 1 ? -D / 2 * k * sin(k * x)
 							   : -D / 2 * k * k * cos(k * x);
 }
@@ -443,8 +442,8 @@ enum ts_status ts_zt_random(const struct ts_zt_random_opts *o, struct ts_zt_tabl
 				  "%u knots (%g m apart); shorten the stretch or raise the shortest "
 				  "wavelength", (o->to_m - o->from_m) / 1000, lmin,
 				  TS_ZT_RANDOM_MAX_KNOTS, h);
-	double P = (double)M * h, dw = 2 * PI / P, x0 = o->from_m - RANDOM_MARGIN * h;
-	double w1 = 2 * PI / lmax, w2 = 2 * PI / lmin;
+	double P = (double)M * h, dw = 2 * TS_PI / P, x0 = o->from_m - RANDOM_MARGIN * h;
+	double w1 = 2 * TS_PI / lmax, w2 = 2 * TS_PI / lmin;
 	/* the bins [(k - 1/2) dw, (k + 1/2) dw] that meet [w1, w2] */
 	double f_lo = fmax(floor(w1 / dw - 0.5) + 1, 1);
 	size_t k_lo = (size_t)f_lo, k_hi = (size_t)(ceil(w2 / dw + 0.5) - 1);
@@ -464,11 +463,11 @@ enum ts_status ts_zt_random(const struct ts_zt_random_opts *o, struct ts_zt_tabl
 		double u = (double)(ts_zt_splitmix64(&state) >> 11) * 0x1p-53;
 		/* Omega_k x0 = 2 pi k x0 / P, reduced to a turn before the angle is formed */
 		double turns = fmod((double)k * (x0 / P), 1.0);
-		x[k] = a * cexp(I * (2 * PI * turns + 2 * PI * u));
+		x[k] = a * cexp(I * (2 * TS_PI * turns + 2 * TS_PI * u));
 		var += a * a / 2;
 	}
 	for (size_t j = 0; j < M / 2; j++)
-		w[j] = cexp(I * (2 * PI * (double)j / (double)M));
+		w[j] = cexp(I * (2 * TS_PI * (double)j / (double)M));
 	fft_inverse(x, M, w);
 	if ((st = table_alloc(M, 1, &t, e)))
 		goto done;
