@@ -22,6 +22,13 @@
 /* pi to more digits than a double holds (C11 has no M_PI) */
 #define TS_PI 3.14159265358979323846
 
+/* Three-point Gauss-Legendre on [-1, 1], exact for polynomials of degree
+ * up to 5: nodes -sqrt(3/5), 0, sqrt(3/5), weights 5/9, 8/9, 5/9
+ * (Abramowitz and Stegun, table 25.4); on [a, b] the node is
+ * a + (b - a) (1 + x) / 2 and the weight (b - a) w / 2 */
+static const double ts_gl3_x[3] = {-0.7745966692414834, 0, 0.7745966692414834};
+static const double ts_gl3_w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+
 enum ts_ykind { TS_Y_SCALAR, TS_Y_SEQ, TS_Y_MAP };
 
 /** One node of a parsed YAML document; positions count from 1. */

@@ -70,8 +70,7 @@ static enum ts_status drive_once(struct eco *q, const struct ts_drive *d, double
 /* Level-track coasting distance from v down to u: int_u^v m_eff w dw / W(w). */
 static double coast_distance(const struct ts_train *t, double g, double v, double u)
 {
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+	const double *gx = ts_gl3_x, *gw = ts_gl3_w; /* internal.h */
 	struct ts_davis d = ts_phys_train_davis(t, g);
 	double sum = 0;
 	for (int k = 0; k < 8; k++) {

@@ -583,8 +583,6 @@ static int brake_signs(void *ctx, double t, double *g)
  * (brake_signs, sign_cuts). */
 static void brake_work(struct ts_sim *s, double x0, double v0, double tau, double *dy)
 {
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double b = s->su->decel_mps2;
 	double cut[2 + SIGNS_MAX * BRAKE_SCAN];
 	struct brake_curve bc = {s, x0, v0};
@@ -595,12 +593,12 @@ static void brake_work(struct ts_sim *s, double x0, double v0, double tau, doubl
 		if (h <= 0)
 			continue;
 		for (int q = 0; q < 3; q++) {
-			double t = cut[k] + h / 2 * (1 + gx[q]);
+			double t = cut[k] + h / 2 * (1 + ts_gl3_x[q]);
 			double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
 			struct fstate f;
 			double W = sim_resistance(s, x, v, &f);
 			double need = s->su->meff_kg * b - W;
-			double wq = gw[q] * h / 2 * v;
+			double wq = ts_gl3_w[q] * h / 2 * v;
 			double Fb = need > 0 ? need : 0;
 			trac += (need < 0 ? -need : 0) * wq;
 			brake += Fb * wq;
@@ -719,8 +717,6 @@ static int quad_step_signs(void *ctx, double r, double *g)
 
 static void quadrature(struct ts_sim *s, double a, double b, const double *y0, double *y)
 {
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double H = b - a;
 	struct fstate f;
 	double v0 = y0[Y_V] > 0 ? y0[Y_V] : 0, v1 = y[Y_V] > 0 ? y[Y_V] : 0;
@@ -751,9 +747,9 @@ static void quadrature(struct ts_sim *s, double a, double b, const double *y0, d
 			continue;
 		for (int k = 0; k < 3; k++) {
 			double x, v;
-			hermite_at(&c, r0 + hr * (1 + gx[k]) / 2, &x, &v);
+			hermite_at(&c, r0 + hr * (1 + ts_gl3_x[k]) / 2, &x, &v);
 			sim_forces(s, s->reg, x, v, &f);
-			double w = gw[k] * H * hr / 2 * v;
+			double w = ts_gl3_w[k] * H * hr / 2 * v;
 			y[Y_TRAC] += w * f.F;
 			y[Y_BRAKE] += w * f.Fb;
 			y[Y_ELEC] += w * sim_electric_brake(s, f.Fb, v);
