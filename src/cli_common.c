@@ -124,12 +124,13 @@ int cli_quantity(const char *cmd, const char *opt, const char *arg, enum ts_quan
  * km/h, a gradient within 100 permille, a curve's radius and a route's
  * length from the 1 mm resolution to 20000 km; a running time within the
  * simulator's 10^7 s a section. */
-const struct cli_range cli_route_speed = {0, 600 / 3.6, 0, TS_RES_SPEED_MPS, "0 to 600 km/h"};
-const struct cli_range cli_route_speed_pos = {0, 600 / 3.6, 1, TS_RES_SPEED_MPS,
+const struct cli_range cli_route_speed = {0, 600 / TS_KMH_PER_MPS, 0, TS_RES_SPEED_MPS,
+					  "0 to 600 km/h"};
+const struct cli_range cli_route_speed_pos = {0, 600 / TS_KMH_PER_MPS, 1, TS_RES_SPEED_MPS,
 					      "more than 0 and at most 600 km/h"};
-const struct cli_range cli_vehicle_speed = {0, 1000 / 3.6, 0, TS_RES_SPEED_MPS,
+const struct cli_range cli_vehicle_speed = {0, 1000 / TS_KMH_PER_MPS, 0, TS_RES_SPEED_MPS,
 					    "0 to 1000 km/h"};
-const struct cli_range cli_vehicle_speed_pos = {0, 1000 / 3.6, 1, TS_RES_SPEED_MPS,
+const struct cli_range cli_vehicle_speed_pos = {0, 1000 / TS_KMH_PER_MPS, 1, TS_RES_SPEED_MPS,
 						"more than 0 and at most 1000 km/h"};
 const struct cli_range cli_gradient = {-100, 100, 0, 0, "-100 to 100 permille"};
 const struct cli_range cli_curve_radius = {TS_RES_LENGTH_M, 2e7, 0, 0, "1 mm to 20000 km"};

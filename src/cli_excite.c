@@ -51,13 +51,13 @@ int cmd_excite(int argc, char **argv)
 			struct ts_json j;
 			ts_json_init(&j, &b);
 			ts_json_open(&j, NULL, '{');
-			ts_json_num(&j, "speed_kmh", a.speed * 3.6);
+			ts_json_num(&j, "speed_kmh", ts_kmh(a.speed));
 			ts_json_num(&j, "frequency_hz", a.modef);
 			ts_json_num(&j, "wavelength_m", lam);
 			ts_json_close(&j, '}');
 		} else {
 			ts_buf_printf(&b, "%.2f Hz at %.1f km/h is excited by a wavelength of %.2f m\n",
-				      a.modef, a.speed * 3.6, lam);
+				      a.modef, ts_kmh(a.speed), lam);
 		}
 		rc = cli_stdout(&b);
 		ts_buf_release(&b);
@@ -89,7 +89,7 @@ int cmd_excite(int argc, char **argv)
 		struct ts_json j;
 		ts_json_init(&j, &b);
 		ts_json_open(&j, NULL, '{');
-		ts_json_num(&j, "speed_kmh", a.speed * 3.6);
+		ts_json_num(&j, "speed_kmh", ts_kmh(a.speed));
 		ts_json_open(&j, "excitations", '[');
 		for (size_t i = 0; i < n; i++) {
 			ts_json_open(&j, NULL, '{');
@@ -103,7 +103,7 @@ int cmd_excite(int argc, char **argv)
 		ts_json_close(&j, ']');
 		ts_json_close(&j, '}');
 	} else {
-		ts_buf_printf(&b, "at %.1f km/h:\n", a.speed * 3.6);
+		ts_buf_printf(&b, "at %.1f km/h:\n", ts_kmh(a.speed));
 		for (size_t i = 0; i < n; i++)
 			ts_buf_printf(&b, "  %-26s x%d %10.2f Hz  %s\n", x[i].source, x[i].harmonic,
 				      x[i].f_hz, x[i].meets[0] ? x[i].meets : "no resonance range");

@@ -123,7 +123,7 @@ static int parse(int argc, char **argv, struct args *a)
 	a->speed = NAN;
 	a->radius = INFINITY;
 	a->to = NAN;
-	a->step = 10 / 3.6;
+	a->step = ts_mps(10);
 	memcpy(a->grads, grads, sizeof grads);
 	a->ng = 6;
 	int opt;

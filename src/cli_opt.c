@@ -470,7 +470,7 @@ static int parse_list(const char *cmd, const char *opt, const char *arg, enum ts
 		for (size_t i = 0; i < k; i++)
 			if (out[i] == out[k])
 				return cli_usage(cmd, "--%s gives %g %s twice (values %zu and %zu)", opt,
-						 grade ? out[k] : out[k] * 3.6,
+						 grade ? out[k] : ts_kmh(out[k]),
 						 grade ? "permille" : "km/h", i + 1, k + 1);
 		k++;
 		if (!end)

@@ -246,7 +246,7 @@ static int response_const(struct cli_dyn *a)
 		ts_json_open(&j, NULL, '{');
 		ts_json_str(&j, "vehicle", a->vehicle);
 		ts_json_str(&j, "model", a->dof2 ? "2dof" : "1dof");
-		ts_json_num(&j, "speed_kmh", a->speed * 3.6);
+		ts_json_num(&j, "speed_kmh", ts_kmh(a->speed));
 		ts_json_num(&j, "from_m", from);
 		ts_json_num(&j, "distance_m", a->distance);
 		describe_profile(NULL, &j, a, &pr);
@@ -298,8 +298,8 @@ static void json_loads(struct ts_json *j, const char *key, const struct ts_dyn_l
 	ts_json_num(j, "from_m", l->from_m);
 	ts_json_num(j, "to_m", l->to_m);
 	if (l->samples) {
-		ts_json_num(j, "speed_min_kmh", l->v_min_mps * 3.6);
-		ts_json_num(j, "speed_max_kmh", l->v_max_mps * 3.6);
+		ts_json_num(j, "speed_min_kmh", ts_kmh(l->v_min_mps));
+		ts_json_num(j, "speed_max_kmh", ts_kmh(l->v_max_mps));
 		ts_json_num(j, "q_max_kn", l->q_max_N / 1000);
 		ts_json_int(j, "q_max_wheelset", l->q_max_wheelset);
 		ts_json_num(j, "q_max_at_m", l->q_max_at_m);
@@ -336,7 +336,7 @@ static void text_loads(struct ts_buf *b, const char *label, const struct ts_dyn_
 	else
 		snprintf(lost, sizeof lost, "%9s", "-");
 	ts_buf_printf(b, "%6.1f %6.1f %8.2f (%d) %8.3f %8.2f (%d) %8.3f %7.4f %7.3f %8.3f %s\n",
-		      l->v_min_mps * 3.6, l->v_max_mps * 3.6, l->q_max_N / 1000, l->q_max_wheelset,
+		      ts_kmh(l->v_min_mps), ts_kmh(l->v_max_mps), l->q_max_N / 1000, l->q_max_wheelset,
 		      l->q_max_at_m / 1000, l->q_min_N / 1000, l->q_min_wheelset,
 		      l->q_min_at_m / 1000, l->dynamic_factor, l->acc_max_mps2,
 		      l->acc_max_at_m / 1000, lost);

@@ -153,7 +153,7 @@ size_t ts_dyn_excite(double v, const double *wl, const char *const *names, size_
 					double fb = f < g->lo_hz ? g->lo_hz : g->hi_hz;
 					size_t l = strlen(x->meets);
 					snprintf(x->meets + l, sizeof x->meets - l, ", %s it at %.1f km/h",
-						 f < g->lo_hz ? "enters" : "leaves", fb * wl[i] / h * 3.6);
+						 f < g->lo_hz ? "enters" : "leaves", ts_kmh(fb * wl[i] / h));
 				}
 			}
 			for (size_t k = 0; k < nmodes; k++)
@@ -162,7 +162,7 @@ size_t ts_dyn_excite(double v, const double *wl, const char *const *names, size_
 					snprintf(x->meets + l, sizeof x->meets - l,
 						 "%snear body %s %.2f Hz (coincides at %.1f km/h)",
 						 l ? "; " : "", modes[k].name, modes[k].f_hz,
-						 modes[k].f_hz * wl[i] / h * 3.6);
+						 ts_kmh(modes[k].f_hz * wl[i] / h));
 				}
 		}
 	return n;
@@ -789,7 +789,7 @@ enum ts_status ts_dyn_course(const struct ts_suspension *s, const struct ts_dyn_
 				double zt2 = nw > 1 ? ts_zt(p, pos[1], 0) : 0;
 				ts_buf_printf(trace, "%.6f,%.4f,%.4f,%.6f,%.4f,%.9f,%.9f,%.9f,%.9f,%.6f,"
 						     "%.6f,%.6f\n",
-					      t, head[0], head[1] * 3.6, head[2], pos[0],
+					      t, head[0], ts_kmh(head[1]), head[2], pos[0],
 					      ts_zt(p, pos[0], 0), zt2, yy[0], nw > 1 ? yy[2] : 0.0,
 					      Q[0] / 1000, nw > 1 ? Q[1] / 1000 : 0.0, acc[0]);
 			}

@@ -814,7 +814,7 @@ static enum ts_status osrd_stock(const struct ts_ydoc *d, struct ts_buf *b, stru
 	char id[64];
 	safe_id(id, sizeof id, name);
 	/* how heavy the rolling resistance is: daN per tonne at 100 km/h */
-	double v100 = 100 / 3.6, per_t = (A + B * v100 + C * v100 * v100) / 10 / (mass / 1000);
+	double v100 = ts_mps(100), per_t = (A + B * v100 + C * v100 * v100) / 10 / (mass / 1000);
 	char c1[600], c2[600];
 	mark(lm, b, r);
 	ts_buf_printf(b, "# Converted by trainsim from %s (OSRD railjson rolling stock %s).\n",

@@ -341,7 +341,7 @@ static enum ts_status steady_answer(const struct ts_train *base, const struct ts
 					q.f.effort.available_N);
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "the locomotives alone cannot hold %.1f km/h on %.1f permille: "
-				  "%s; no load can be hauled", speed_mps * 3.6, gradient_permille, needs);
+				  "%s; no load can be hauled", ts_kmh(speed_mps), gradient_permille, needs);
 	}
 	if (oo->start && !(m0[1] <= 0)) {
 		res->limited_by = TS_BIND_START;
@@ -370,7 +370,7 @@ static enum ts_status steady_answer(const struct ts_train *base, const struct ts
 			 q.st0.accel_mps2);
 	else
 		snprintf(res->where, sizeof res->where, "at %.1f km/h on %.1f permille",
-			 speed_mps * 3.6, gradient_permille);
+			 ts_kmh(speed_mps), gradient_permille);
 	return TS_OK;
 }
 
@@ -441,18 +441,18 @@ static enum ts_status grade_steady(const struct ts_train *train, const struct ts
 	if (bound < 0)
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "the train cannot hold %.1f km/h even on %.0f permille downhill",
-				  speed_mps * 3.6, GRADE_MAX_PERMILLE);
+				  ts_kmh(speed_mps), GRADE_MAX_PERMILLE);
 	if (bound > 0)
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "the train holds %.1f km/h even on %.0f permille: no gradient limit "
-				  "below that", speed_mps * 3.6, GRADE_MAX_PERMILLE);
+				  "below that", ts_kmh(speed_mps), GRADE_MAX_PERMILLE);
 	if (st)
 		return st;
 	res->gradient_permille = g;
 	res->effort_N = q.f.effort.available_N;
 	res->resistance_N = q.f.resistance_N;
 	res->limited_by = q.f.effort.limit == TS_LIMIT_ADHESION ? TS_BIND_ADHESION : TS_BIND_POWER;
-	snprintf(res->where, sizeof res->where, "at %.1f km/h", speed_mps * 3.6);
+	snprintf(res->where, sizeof res->where, "at %.1f km/h", ts_kmh(speed_mps));
 	return TS_OK;
 }
 
@@ -612,20 +612,20 @@ static void route_where(const struct routeq *q, int k, char *buf, size_t n)
 		ts_force_phrase(needs, sizeof needs, "needs", "", "has", r->min_speed_short.needs_N,
 				r->min_speed_short.has_N);
 		snprintf(buf, n, "below %.1f km/h at %.3f km on %.1f permille (at %.2f km/h): at %.1f "
-			 "km/h %s", V * 3.6, r->min_speed_short.at_m / 1000,
-			 r->min_speed_short.gradient_permille, r->min_speed_short.v_mps * 3.6,
-			 r->min_speed_short.speed_mps * 3.6, needs);
+			 "km/h %s", ts_kmh(V), r->min_speed_short.at_m / 1000,
+			 r->min_speed_short.gradient_permille, ts_kmh(r->min_speed_short.v_mps),
+			 ts_kmh(r->min_speed_short.speed_mps), needs);
 	} else if (k == q->k_min) {
 		km_phrase(buf, n, "lowest speed", r->min_speed_low_at_m,
 			  r->min_speed_low_gradient_permille);
 		size_t l = strlen(buf);
-		snprintf(buf + l, n - l, ": %.2f km/h", r->min_speed_low_mps * 3.6);
+		snprintf(buf + l, n - l, ": %.2f km/h", ts_kmh(r->min_speed_low_mps));
 	} else if (k == q->k_time) {
 		snprintf(buf, n, "running time %.1f s of at most %.1f s", r->running_time_s,
 			 q->max_time_s);
 	} else if (isfinite(r->crest_speed_mps)) {
 		snprintf(buf, n, "over the crest at %.3f km at %.2f km/h", r->crest_at_m / 1000,
-			 r->crest_speed_mps * 3.6);
+			 ts_kmh(r->crest_speed_mps));
 	} else {
 		snprintf(buf, n, "over the route");
 	}
@@ -660,16 +660,16 @@ static enum ts_status first_failure(struct routeq *q, struct ts_err *e)
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "the locomotives alone cannot reach the minimum speed of %.1f km/h at "
 				  "%.3f km on %.1f permille: at %.1f km/h they %s; no load can be "
-				  "hauled", q->so.min_speed_mps * 3.6, r->min_speed_short.at_m / 1000,
+				  "hauled", ts_kmh(q->so.min_speed_mps), r->min_speed_short.at_m / 1000,
 				  r->min_speed_short.gradient_permille,
-				  r->min_speed_short.speed_mps * 3.6, needs);
+				  ts_kmh(r->min_speed_short.speed_mps), needs);
 	}
 	if (q->k_min >= 0 && r->min_speed_low_mps < q->so.min_speed_mps)
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "the locomotives alone fall to %.2f km/h at %.3f km, below the "
 				  "minimum speed of %.1f km/h; no load can be hauled",
-				  r->min_speed_low_mps * 3.6, r->min_speed_low_at_m / 1000,
-				  q->so.min_speed_mps * 3.6);
+				  ts_kmh(r->min_speed_low_mps), r->min_speed_low_at_m / 1000,
+				  ts_kmh(q->so.min_speed_mps));
 	return ts_err_set(e, TS_ERR_PHYSICS,
 			  "the locomotives alone need %.1f s, more than the %.1f s allowed; no load "
 			  "can be hauled", r->running_time_s, q->max_time_s);
@@ -761,7 +761,7 @@ enum ts_status ts_opt_maxload_route(struct ts_stock *stock, const char *locos, c
 	    res->nwarnings < TS_SIM_MAX_WARNINGS)
 		snprintf(res->warnings[res->nwarnings++], sizeof res->warnings[0],
 			 "at this load the train only just gets over the crest at %.3f km, at %.2f "
-			 "km/h%s", q.res.crest_at_m / 1000, q.res.crest_speed_mps * 3.6,
+			 "km/h%s", q.res.crest_at_m / 1000, ts_kmh(q.res.crest_speed_mps),
 			 so->min_speed_mps > 0 ? ", where the minimum-speed rule is not in force"
 					       : "; give --min-speed for a load that keeps a speed");
 done:
@@ -817,11 +817,11 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 	if (!(entry_mps >= min_mps))
 		return ts_err_set(e, TS_ERR_INPUT,
 				  "the entry speed %.1f km/h is below the minimum speed %.1f km/h",
-				  entry_mps * 3.6, min_mps * 3.6);
+				  ts_kmh(entry_mps), ts_kmh(min_mps));
 	if (entry_mps > train->max_speed_mps * (1 + 1e-12))
 		return ts_err_set(e, TS_ERR_INPUT,
 				  "the entry speed %.1f km/h is above the train's maximum %.1f km/h",
-				  entry_mps * 3.6, train->max_speed_mps * 3.6);
+				  ts_kmh(entry_mps), ts_kmh(train->max_speed_mps));
 	struct bankq q;
 	memset(&q, 0, sizeof q);
 	q.train = train;
@@ -838,7 +838,7 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 	q.grad[0] = (struct ts_piece){0, 0};
 	q.grad[1] = (struct ts_piece){L, 0};
 	q.grad[2] = (struct ts_piece){L + length_m, 0};
-	q.lim[0] = (struct ts_piece){0, 600 / 3.6};
+	q.lim[0] = (struct ts_piece){0, ts_mps(600)};
 	q.stops[0] = (struct ts_stop){L, 0, "foot"};
 	q.stops[1] = (struct ts_stop){L + length_m + L, 0, "top"};
 	snprintf(q.route.name, sizeof q.route.name, "bank of %.0f m", length_m);
@@ -897,7 +897,7 @@ enum ts_status ts_opt_maxgrade_bank(const struct ts_train *train, const struct t
 	res->limited_by = TS_BIND_MIN_SPEED;
 	snprintf(res->where, sizeof res->where,
 		 "lowest speed %.2f km/h with the head %.0f m past the foot of the %.0f m bank",
-		 q.res.lowest_speed_mps * 3.6,
+		 ts_kmh(q.res.lowest_speed_mps),
 		 q.res.lowest_speed_at_m - L, length_m);
 done:
 	ts_sim_result_release(&q.res);
@@ -980,7 +980,7 @@ enum ts_status ts_opt_maxload_table(struct ts_stock *stock, const char *locos, c
 	enum ts_status st = check_list("gradient", gradients_permille, ngradients,
 				       -GRADE_MAX_PERMILLE, GRADE_MAX_PERMILLE, 0, 1, "permille", e);
 	if (!st)
-		st = check_list("speed", speeds_mps, nspeeds, 0, INFINITY, 1, 3.6, "km/h", e);
+		st = check_list("speed", speeds_mps, nspeeds, 0, INFINITY, 1, TS_KMH_PER_MPS, "km/h", e);
 	const struct ts_vehicle *w;
 	struct ts_train *base = NULL;
 	if (!st)
@@ -1044,7 +1044,8 @@ enum ts_status ts_opt_maxgrade_table(const struct ts_train *train, const struct 
 {
 	memset(t, 0, sizeof *t);
 	t->radius_m = radius_m;
-	enum ts_status st = check_list("speed", speeds_mps, nspeeds, 0, INFINITY, 1, 3.6, "km/h", e);
+	enum ts_status st =
+		check_list("speed", speeds_mps, nspeeds, 0, INFINITY, 1, TS_KMH_PER_MPS, "km/h", e);
 	if (st)
 		return st;
 	t->train = strdup(train->spec);

@@ -27,6 +27,7 @@
 #include "grow.h"
 #include "trainsim/physics.h"
 #include "trainsim/pitch_static.h"
+#include "trainsim/units.h"
 
 double ts_phys_curve_permille(double radius_m, enum ts_curve_model m)
 {
@@ -68,7 +69,7 @@ double ts_table_eval(const struct ts_table *t, double x)
 
 double ts_phys_adhesion_mu(const struct ts_adhesion *a, double v_mps)
 {
-	double v_kmh = v_mps * 3.6;
+	double v_kmh = ts_kmh(v_mps);
 	switch (a->model) {
 	case TS_ADH_CHAPTER:
 		return 0.139 + 4.48 / (v_kmh + 34.2);

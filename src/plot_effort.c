@@ -97,9 +97,9 @@ static void effort_curve(cairo_t *cr, const struct ts_pk_axes *a, const struct e
 		/* keep the path finite: far above the box is as good as the top */
 		y = fmin(y, a->ymax * PATH_LIMIT);
 		if (open)
-			cairo_line_to(cr, ts_pk_ax_x(a, v * 3.6), ts_pk_ax_y(a, y));
+			cairo_line_to(cr, ts_pk_ax_x(a, ts_kmh(v)), ts_pk_ax_y(a, y));
 		else
-			cairo_move_to(cr, ts_pk_ax_x(a, v * 3.6), ts_pk_ax_y(a, y));
+			cairo_move_to(cr, ts_pk_ax_x(a, ts_kmh(v)), ts_pk_ax_y(a, y));
 		open = 1;
 	}
 	cairo_stroke(cr);
@@ -159,7 +159,7 @@ static void resistance_curves(cairo_t *cr, const struct ts_pk_axes *a, const str
 			ts_phys_forces(c->t, c->o, v, c->g[i], INFINITY, &f);
 			double y = fmax(fmin(f.resistance_N / 1000, a->ymax * PATH_LIMIT),
 					a->ymin - a->ymax * PATH_LIMIT);
-			double px = ts_pk_ax_x(a, v * 3.6), py = ts_pk_ax_y(a, y);
+			double px = ts_pk_ax_x(a, ts_kmh(v)), py = ts_pk_ax_y(a, y);
 			if (k == 0)
 				cairo_move_to(cr, px, py);
 			else
@@ -232,12 +232,12 @@ static void balancing_speeds(cairo_t *cr, const struct ts_pk_axes *a, const stru
 				}
 				struct ts_forces f;
 				ts_phys_forces(c->t, c->o, lo, c->g[i], INFINITY, &f);
-				double x = ts_pk_ax_x(a, lo * 3.6);
+				double x = ts_pk_ax_x(a, ts_kmh(lo));
 				double y = ts_pk_ax_y(a, f.effort.available_N / 1000);
 				ts_pk_circle(cr, x, y, BALANCE_MARKER_PX, PK_RGB_TEXT,
 					     BALANCE_LINE_PX);
 				char buf[32];
-				snprintf(buf, sizeof buf, "%.0f km/h", lo * 3.6);
+				snprintf(buf, sizeof buf, "%.0f km/h", ts_kmh(lo));
 				ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
 				double lx = x + BALANCE_LABEL_DX_PX, ly = y - BALANCE_LABEL_DY_PX;
 				ts_pk_text_boxed(cr, lx, ly, 0, 1, buf);
@@ -255,7 +255,7 @@ static void draw_effort(cairo_t *cr, const void *vctx, struct ts_plot_layout *la
 	effort_title(cr, c->t, L, R);
 	double top = effort_top(c);
 	double ystep = ts_pk_nice_step(top, EFFORT_TICKS);
-	struct ts_pk_axes a = {L, TOP_PX, R, BOTTOM_PX, c->from_mps * 3.6, c->to_mps * 3.6, 0, 0, 0};
+	struct ts_pk_axes a = {L, TOP_PX, R, BOTTOM_PX, ts_kmh(c->from_mps), ts_kmh(c->to_mps), 0, 0, 0};
 	a.ymax = ceil(top / ystep) * ystep;
 	ts_pk_grid_x(cr, &a, ts_pk_nice_step(a.xmax - a.xmin, SPEED_TICKS), ts_pk_label_number);
 	ts_pk_grid_y(cr, &a, ystep);
@@ -292,7 +292,7 @@ enum ts_status ts_plot_effort(const char *path, const struct ts_train *train,
 		return ts_pk_unknown_format(path, e);
 	if (!(from_mps >= 0 && to_mps > from_mps && isfinite(to_mps)))
 		return ts_err_set(e, TS_ERR_INPUT, "%s: the speed range %.1f to %.1f km/h is empty",
-				  path, from_mps * 3.6, to_mps * 3.6);
+				  path, ts_kmh(from_mps), ts_kmh(to_mps));
 	if (ngradients > MAX_GRADIENTS)
 		return ts_err_set(e, TS_ERR_INPUT, "%s: %zu gradients, at most %d can be drawn", path,
 				  ngradients, MAX_GRADIENTS);

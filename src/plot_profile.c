@@ -170,7 +170,7 @@ static void profile_title(cairo_t *cr, const struct profile_ctx *c, double left,
 	snprintf(sub, sizeof sub, "train %s (%.1f t, %.1f m); run time %s (%.1f s), moving %.1f s; "
 				  "%.1f kWh %s",
 		 c->t->spec, c->t->mass_kg / 1000, c->t->length_m, rtime, r->run_time_s,
-		 r->running_time_s, r->energy_input_J / 3.6e6,
+		 r->running_time_s, ts_kwh(r->energy_input_J),
 		 r->diesel ? "in fuel" : "at the pantograph");
 	ts_pk_title(cr, left, right - left, head, sub);
 }
@@ -186,7 +186,7 @@ static void speed_scale(const struct profile_ctx *c, struct ts_pk_axes *sp, doub
 			vtop = r->ceiling[k].speed_mps;
 	if (r->max_speed_mps > vtop)
 		vtop = r->max_speed_mps;
-	vtop *= 3.6;
+	vtop = ts_kmh(vtop);
 	if (!(vtop > 0))
 		vtop = SPEED_NONE_KMH;
 	double room = c->nlabels ? SPEED_HEADROOM_BANDS : SPEED_HEADROOM;
@@ -202,18 +202,18 @@ static void draw_ceiling(cairo_t *cr, const struct ts_pk_axes *sp, const struct 
 	ts_pk_rgb(cr, TS_PLOT_RGB_CEILING);
 	cairo_set_line_width(cr, CEILING_LINE_PX);
 	double x = 0, v = ceiling_at(r, 0);
-	cairo_move_to(cr, ts_pk_ax_x(sp, 0), ts_pk_ax_y(sp, v * 3.6));
+	cairo_move_to(cr, ts_pk_ax_x(sp, 0), ts_pk_ax_y(sp, ts_kmh(v)));
 	for (size_t k = 0; k < r->nceiling; k++) {
 		if (ce[k].from_m <= x)
 			continue;
 		if (ce[k].from_m >= length_m)
 			break;
-		cairo_line_to(cr, ts_pk_ax_x(sp, ce[k].from_m / 1000), ts_pk_ax_y(sp, v * 3.6));
+		cairo_line_to(cr, ts_pk_ax_x(sp, ce[k].from_m / 1000), ts_pk_ax_y(sp, ts_kmh(v)));
 		x = ce[k].from_m;
 		v = ce[k].speed_mps;
-		cairo_line_to(cr, ts_pk_ax_x(sp, x / 1000), ts_pk_ax_y(sp, v * 3.6));
+		cairo_line_to(cr, ts_pk_ax_x(sp, x / 1000), ts_pk_ax_y(sp, ts_kmh(v)));
 	}
-	cairo_line_to(cr, ts_pk_ax_x(sp, length_m / 1000), ts_pk_ax_y(sp, v * 3.6));
+	cairo_line_to(cr, ts_pk_ax_x(sp, length_m / 1000), ts_pk_ax_y(sp, ts_kmh(v)));
 	cairo_stroke(cr);
 }
 
@@ -236,9 +236,9 @@ static void draw_speed(cairo_t *cr, const struct ts_pk_axes *sp, const struct ts
 			ts_pk_rgb(cr, col);
 			cur = col;
 			open = 1;
-			cairo_move_to(cr, ts_pk_ax_x(sp, p->s_m / 1000), ts_pk_ax_y(sp, p->v_mps * 3.6));
+			cairo_move_to(cr, ts_pk_ax_x(sp, p->s_m / 1000), ts_pk_ax_y(sp, ts_kmh(p->v_mps)));
 		}
-		cairo_line_to(cr, ts_pk_ax_x(sp, q->s_m / 1000), ts_pk_ax_y(sp, q->v_mps * 3.6));
+		cairo_line_to(cr, ts_pk_ax_x(sp, q->s_m / 1000), ts_pk_ax_y(sp, ts_kmh(q->v_mps)));
 	}
 	if (open)
 		cairo_stroke(cr);
@@ -434,7 +434,7 @@ static void energy_panel(cairo_t *cr, struct ts_pk_axes *en, const struct profil
 	const struct ts_sim_result *r = c->r;
 	double emin = 0, emax = 0;
 	for (size_t i = 0; i < r->ntrace; i++) {
-		double x = r->trace[i].energy_J / 3.6e6;
+		double x = ts_kwh(r->trace[i].energy_J);
 		if (x < emin)
 			emin = x;
 		if (x > emax)
@@ -455,7 +455,7 @@ static void energy_panel(cairo_t *cr, struct ts_pk_axes *en, const struct profil
 	cairo_set_line_width(cr, PK_DATA_LINE_PX);
 	for (size_t i = 0; i < r->ntrace; i++) {
 		double x = ts_pk_ax_x(en, r->trace[i].s_m / 1000);
-		double y = ts_pk_ax_y(en, r->trace[i].energy_J / 3.6e6);
+		double y = ts_pk_ax_y(en, ts_kwh(r->trace[i].energy_J));
 		if (i == 0)
 			cairo_move_to(cr, x, y);
 		else

@@ -301,7 +301,7 @@ enum ts_status ts_plot_maxload_table(const char *path, const struct ts_maxload_t
 	ascending(t->gradients_permille, t->ngradients, idx);
 	for (size_t j = 0; j < t->nspeeds; j++) {
 		struct table_series *s = &c->s[j];
-		snprintf(s->label, sizeof s->label, "%g km/h", t->speeds_mps[j] * 3.6);
+		snprintf(s->label, sizeof s->label, "%g km/h", ts_kmh(t->speeds_mps[j]));
 		s->n = t->ngradients;
 		for (size_t k = 0; k < t->ngradients; k++) {
 			const struct ts_maxload_cell *cell = &t->cells[idx[k] * t->nspeeds + j];
@@ -347,7 +347,7 @@ enum ts_status ts_plot_maxgrade_table(const char *path, const struct ts_maxgrade
 	ascending(v, t->nspeeds, idx);
 	for (size_t k = 0; k < t->nspeeds; k++) {
 		const struct ts_maxgrade_cell *cell = &t->cells[idx[k]];
-		s->x[k] = cell->speed_mps * 3.6;
+		s->x[k] = ts_kmh(cell->speed_mps);
 		s->y[k] = cell->found ? cell->res.gradient_permille : 0;
 		s->ok[k] = cell->found;
 		s->start[k] = cell->found && cell->res.limited_by == TS_BIND_START;

@@ -13,10 +13,10 @@ void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
 	for (size_t i = 0; i < r->ntrace; i++) {
 		const struct ts_trace_row *w = &r->trace[i];
 		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.6f,%s,%.4f,%.4f,%.5f,%.5f,%.5f,%.3f,%.6f\n",
-			      w->t_s, w->s_m, w->v_mps * 3.6, w->a_mps2, ts_regime_name(w->regime),
+			      w->t_s, w->s_m, ts_kmh(w->v_mps), w->a_mps2, ts_regime_name(w->regime),
 			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
 			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
-			      w->energy_J / 3.6e6);
+			      ts_kwh(w->energy_J));
 	}
 }
 
@@ -26,7 +26,7 @@ void ts_report_maxload_table_csv(struct ts_buf *b, const struct ts_maxload_table
 			 "effort_available_kn,resistance_kn\n");
 	for (size_t k = 0; k < t->ngradients * t->nspeeds; k++) {
 		const struct ts_maxload_cell *c = &t->cells[k];
-		ts_buf_printf(b, "%.10g,%.10g,", c->gradient_permille, c->speed_mps * 3.6);
+		ts_buf_printf(b, "%.10g,%.10g,", c->gradient_permille, ts_kmh(c->speed_mps));
 		if (c->hauls)
 			ts_buf_printf(b, "%.4f,%ld,%s,", c->res.mass_kg / 1000, c->res.wagons,
 				      ts_bind_name(c->res.limited_by));
@@ -43,11 +43,11 @@ void ts_report_maxgrade_table_csv(struct ts_buf *b, const struct ts_maxgrade_tab
 	for (size_t k = 0; k < t->nspeeds; k++) {
 		const struct ts_maxgrade_cell *c = &t->cells[k];
 		if (c->found)
-			ts_buf_printf(b, "%.10g,%.6f,%s,%.4f,%.4f\n", c->speed_mps * 3.6,
+			ts_buf_printf(b, "%.10g,%.6f,%s,%.4f,%.4f\n", ts_kmh(c->speed_mps),
 				      c->res.gradient_permille, ts_bind_name(c->res.limited_by),
 				      c->res.effort_N / 1000, c->res.resistance_N / 1000);
 		else
-			ts_buf_printf(b, "%.10g,,none,,\n", c->speed_mps * 3.6);
+			ts_buf_printf(b, "%.10g,,none,,\n", ts_kmh(c->speed_mps));
 	}
 }
 
@@ -77,7 +77,7 @@ void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const stru
 		double v = from_mps + (double)k * step_mps;
 		struct ts_forces f;
 		ts_phys_forces(t, o, v, 0, INFINITY, &f);
-		ts_buf_printf(b, "%.3f", v * 3.6);
+		ts_buf_printf(b, "%.3f", ts_kmh(v));
 		csv_kn(b, f.effort.tractive_N);
 		csv_kn(b, f.effort.power_N);
 		csv_kn(b, f.effort.motor_N);

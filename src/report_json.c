@@ -7,11 +7,6 @@
 #include "trainsim/report.h"
 #include "internal.h"
 
-static double kwh(double j)
-{
-	return j / 3.6e6;
-}
-
 void ts_report_vehicle_files(struct ts_json *j, const struct ts_train *t)
 {
 	ts_json_open(j, "vehicle_files", '{');
@@ -168,11 +163,11 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 		ts_json_str(j, "to", rt->stops[s->to].name);
 		ts_json_num(j, "distance_m", s->distance_m);
 		ts_json_num(j, "running_time_s", s->running_time_s);
-		ts_json_num(j, "energy_wheel_kwh", kwh(s->energy_wheel_J));
-		ts_json_num(j, "energy_braking_kwh", kwh(s->energy_braking_J));
-		ts_json_num(j, "energy_regen_kwh", kwh(s->energy_regen_J));
-		ts_json_num(j, "energy_aux_kwh", kwh(s->energy_aux_J));
-		ts_json_num(j, "energy_input_kwh", kwh(s->energy_input_J));
+		ts_json_num(j, "energy_wheel_kwh", ts_kwh(s->energy_wheel_J));
+		ts_json_num(j, "energy_braking_kwh", ts_kwh(s->energy_braking_J));
+		ts_json_num(j, "energy_regen_kwh", ts_kwh(s->energy_regen_J));
+		ts_json_num(j, "energy_aux_kwh", ts_kwh(s->energy_aux_J));
+		ts_json_num(j, "energy_input_kwh", ts_kwh(s->energy_input_J));
 		ts_json_close(j, '}');
 	}
 	ts_json_close(j, ']');
@@ -194,24 +189,24 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 	ts_json_num(&j, "running_time_s", r->running_time_s);
 	ts_json_num(&j, "distance_m", r->distance_m);
 	ts_json_num(&j, "average_speed_kmh",
-		    r->running_time_s > 0 ? r->distance_m / r->running_time_s * 3.6 : 0);
-	ts_json_num(&j, "max_speed_kmh", r->max_speed_mps * 3.6);
-	ts_json_num(&j, "energy_wheel_kwh", kwh(r->energy_wheel_J));
-	ts_json_num(&j, "energy_braking_kwh", kwh(r->energy_braking_J));
-	ts_json_num(&j, "energy_electric_braking_kwh", kwh(r->energy_electric_brake_J));
+		    r->running_time_s > 0 ? ts_kmh(r->distance_m / r->running_time_s) : 0);
+	ts_json_num(&j, "max_speed_kmh", ts_kmh(r->max_speed_mps));
+	ts_json_num(&j, "energy_wheel_kwh", ts_kwh(r->energy_wheel_J));
+	ts_json_num(&j, "energy_braking_kwh", ts_kwh(r->energy_braking_J));
+	ts_json_num(&j, "energy_electric_braking_kwh", ts_kwh(r->energy_electric_brake_J));
 	ts_json_num(&j, "energy_friction_braking_kwh",
-		    kwh(r->energy_braking_J - r->energy_electric_brake_J));
-	ts_json_num(&j, "energy_regen_kwh", kwh(r->energy_regen_J));
-	ts_json_num(&j, "energy_aux_kwh", kwh(r->energy_aux_J));
-	ts_json_num(&j, "energy_input_kwh", kwh(r->energy_input_J));
+		    ts_kwh(r->energy_braking_J - r->energy_electric_brake_J));
+	ts_json_num(&j, "energy_regen_kwh", ts_kwh(r->energy_regen_J));
+	ts_json_num(&j, "energy_aux_kwh", ts_kwh(r->energy_aux_J));
+	ts_json_num(&j, "energy_input_kwh", ts_kwh(r->energy_input_J));
 	ts_json_str(&j, "energy_input_is", r->diesel ? "fuel" : "pantograph");
 	ts_json_num(&j, "energy_input_kwh_per_train_km",
-		    r->distance_m > 0 ? kwh(r->energy_input_J) / (r->distance_m / 1000) : 0);
-	ts_json_num(&j, "energy_resistance_kwh", kwh(r->energy_resistance_J));
-	ts_json_num(&j, "energy_potential_kwh", kwh(r->energy_potential_J));
+		    r->distance_m > 0 ? ts_kwh(r->energy_input_J) / (r->distance_m / 1000) : 0);
+	ts_json_num(&j, "energy_resistance_kwh", ts_kwh(r->energy_resistance_J));
+	ts_json_num(&j, "energy_potential_kwh", ts_kwh(r->energy_potential_J));
 	ts_json_num(&j, "max_stop_error_m", r->max_stop_error_m);
 	if (o->min_speed_mps > 0) {
-		ts_json_num(&j, "min_speed_kmh", o->min_speed_mps * 3.6);
+		ts_json_num(&j, "min_speed_kmh", ts_kmh(o->min_speed_mps));
 		ts_json_num(&j, "min_speed_in_force_km", r->min_speed_in_force_m / 1000);
 	}
 	ts_report_warnings(&j, r->nwarnings, r->warnings);
@@ -245,19 +240,19 @@ static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 		ts_json_num(j, "supplement_required_s", s->required_s);
 		ts_json_bool(j, "supplement_met", slack >= s->required_s);
 	}
-	ts_json_num(j, "energy_minimum_kwh", kwh(s->eco.energy_minimum_J));
+	ts_json_num(j, "energy_minimum_kwh", ts_kwh(s->eco.energy_minimum_J));
 	if (c->eco) {
 		ts_json_num(j, "eco_s", s->eco.eco_s);
-		ts_json_num(j, "energy_eco_kwh", kwh(s->eco.energy_eco_J));
+		ts_json_num(j, "energy_eco_kwh", ts_kwh(s->eco.energy_eco_J));
 		ts_json_str(j, "eco_method", s->eco.eco_method);
-		ts_json_num(j, "eco_cruise_kmh", s->eco.eco.cruise_mps * 3.6);
+		ts_json_num(j, "eco_cruise_kmh", ts_kmh(s->eco.eco.cruise_mps));
 		ts_json_num(j, "eco_coast_from_m", s->eco.eco.coast_from_m);
 		ts_json_num(j, "allowed_s", s->allowed_s);
 		ts_json_num(j, "arrival_error_s", s->eco.eco_s - s->allowed_s);
 		ts_json_num(j, "linear_s", s->eco.linear_s);
-		ts_json_num(j, "energy_linear_kwh", kwh(s->eco.energy_linear_J));
+		ts_json_num(j, "energy_linear_kwh", ts_kwh(s->eco.energy_linear_J));
 		ts_json_num(j, "mareco_s", s->eco.mareco_s);
-		ts_json_num(j, "energy_mareco_kwh", kwh(s->eco.energy_mareco_J));
+		ts_json_num(j, "energy_mareco_kwh", ts_kwh(s->eco.energy_mareco_J));
 		ts_json_num(j, "saving_percent",
 			    100 * (1 - s->eco.energy_eco_J / s->eco.energy_minimum_J));
 		ts_json_int(j, "simulations", s->eco.evaluations);
@@ -285,12 +280,12 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_num(&j, "minimum_s", c->totals.minimum_s);
 	ts_json_num(&j, "slack_s", c->totals.scheduled_s - c->totals.minimum_s);
 	ts_json_bool(&j, "feasible", c->totals.feasible);
-	ts_json_num(&j, "energy_minimum_kwh", kwh(c->totals.energy_minimum_J));
+	ts_json_num(&j, "energy_minimum_kwh", ts_kwh(c->totals.energy_minimum_J));
 	if (c->eco) {
 		ts_json_num(&j, "eco_s", c->totals.eco_s);
-		ts_json_num(&j, "energy_eco_kwh", kwh(c->totals.energy_eco_J));
-		ts_json_num(&j, "energy_linear_kwh", kwh(c->totals.energy_linear_J));
-		ts_json_num(&j, "energy_mareco_kwh", kwh(c->totals.energy_mareco_J));
+		ts_json_num(&j, "energy_eco_kwh", ts_kwh(c->totals.energy_eco_J));
+		ts_json_num(&j, "energy_linear_kwh", ts_kwh(c->totals.energy_linear_J));
+		ts_json_num(&j, "energy_mareco_kwh", ts_kwh(c->totals.energy_mareco_J));
 		ts_json_num(&j, "saving_percent",
 			    100 * (1 - c->totals.energy_eco_J / c->totals.energy_minimum_J));
 	}
@@ -340,7 +335,7 @@ void ts_report_maxload_json(struct ts_buf *b, const struct ts_maxload_query *q,
 	if (!q->steady) {
 		ts_json_num(&j, "running_time_s", r->running_time_s);
 		if (q->min_speed_mps > 0) {
-			ts_json_num(&j, "min_speed_kmh", q->min_speed_mps * 3.6);
+			ts_json_num(&j, "min_speed_kmh", ts_kmh(q->min_speed_mps));
 			ts_json_num(&j, "min_speed_in_force_km", r->min_speed_in_force_m / 1000);
 		}
 		ts_report_warnings(&j, r->nwarnings, (const char(*)[TS_SIM_WARNING_LEN])r->warnings);
@@ -363,7 +358,7 @@ void ts_report_maxgrade_json(struct ts_buf *b, const struct ts_maxgrade_query *q
 	ts_json_str(&j, "where", r->where);
 	ts_json_int(&j, "evaluations", r->evaluations);
 	if (q->bank)
-		ts_json_num(&j, "lowest_speed_kmh", r->lowest_speed_mps * 3.6);
+		ts_json_num(&j, "lowest_speed_kmh", ts_kmh(r->lowest_speed_mps));
 	else {
 		ts_json_num(&j, "effort_available_kn", r->effort_N / 1000);
 		ts_json_num(&j, "resistance_kn", r->resistance_N / 1000);
@@ -397,7 +392,7 @@ void ts_report_maxload_table_json(struct ts_buf *b, const struct ts_maxload_tabl
 		const struct ts_maxload_cell *c = &t->cells[k];
 		ts_json_open(&j, NULL, '{');
 		ts_json_num(&j, "gradient_permille", c->gradient_permille);
-		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
+		ts_json_num(&j, "speed_kmh", ts_kmh(c->speed_mps));
 		ts_json_num(&j, "max_trailing_mass_t", c->hauls ? c->res.mass_kg / 1000 : NAN);
 		if (c->hauls)
 			ts_json_int(&j, "max_wagons", c->res.wagons);
@@ -436,7 +431,7 @@ void ts_report_maxgrade_table_json(struct ts_buf *b, const struct ts_maxgrade_ta
 	for (size_t k = 0; k < t->nspeeds; k++) {
 		const struct ts_maxgrade_cell *c = &t->cells[k];
 		ts_json_open(&j, NULL, '{');
-		ts_json_num(&j, "speed_kmh", c->speed_mps * 3.6);
+		ts_json_num(&j, "speed_kmh", ts_kmh(c->speed_mps));
 		ts_json_num(&j, "max_gradient_permille", c->found ? c->res.gradient_permille : NAN);
 		ts_json_str(&j, "limited_by", c->found ? ts_bind_name(c->res.limited_by) : "none");
 		ts_json_str(&j, "where", c->res.where);
@@ -483,7 +478,7 @@ void ts_report_forces_json(struct ts_buf *b, const struct ts_train *t, const str
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
-	ts_json_num(&j, "speed_kmh", f->speed_mps * 3.6);
+	ts_json_num(&j, "speed_kmh", ts_kmh(f->speed_mps));
 	ts_json_num(&j, "mass_t", f->mass_kg / 1000);
 	ts_json_num(&j, "adhesive_mass_t", t->adhesive_mass_kg / 1000);
 	ts_json_num(&j, "radius_m", isinf(radius_m) ? 0 : radius_m);

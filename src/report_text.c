@@ -8,11 +8,6 @@
 #include "trainsim/report.h"
 #include "internal.h"
 
-static double kwh(double j)
-{
-	return j / 3.6e6;
-}
-
 /* @s seconds as h:mm:ss, rounded to the second */
 static void hms(char *buf, size_t n, double s)
 {
@@ -119,7 +114,7 @@ static void text_stops(struct ts_buf *b, const struct ts_sim_result *r)
 			ts_buf_printf(b, "%-20s %10.3f %10s %10s %12.1f %12.1f\n", s->name,
 				      s->position_m / 1000, a, i + 1 < r->nstops ? d : "",
 				      r->sections[i - 1].running_time_s,
-				      kwh(r->sections[i - 1].energy_input_J));
+				      ts_kwh(r->sections[i - 1].energy_input_J));
 	}
 }
 
@@ -136,18 +131,18 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 		      r->running_time_s);
 	ts_buf_printf(b, "distance       %.3f km\n", r->distance_m / 1000);
 	ts_buf_printf(b, "speed          average %.1f km/h (moving), maximum %.1f km/h\n",
-		      r->running_time_s > 0 ? r->distance_m / r->running_time_s * 3.6 : 0,
-		      r->max_speed_mps * 3.6);
+		      r->running_time_s > 0 ? ts_kmh(r->distance_m / r->running_time_s) : 0,
+		      ts_kmh(r->max_speed_mps));
 	ts_buf_printf(b, "energy         at the wheel %.1f kWh, braking %.1f kWh "
 			 "(electric %.1f, friction %.1f)\n",
-		      kwh(r->energy_wheel_J), kwh(r->energy_braking_J),
-		      kwh(r->energy_electric_brake_J),
-		      kwh(r->energy_braking_J - r->energy_electric_brake_J));
+		      ts_kwh(r->energy_wheel_J), ts_kwh(r->energy_braking_J),
+		      ts_kwh(r->energy_electric_brake_J),
+		      ts_kwh(r->energy_braking_J - r->energy_electric_brake_J));
 	ts_buf_printf(b, "               regenerated %.1f kWh, auxiliaries %.1f kWh\n",
-		      kwh(r->energy_regen_J), kwh(r->energy_aux_J));
+		      ts_kwh(r->energy_regen_J), ts_kwh(r->energy_aux_J));
 	ts_buf_printf(b, "               %s %.1f kWh, %.2f kWh per train-km\n",
-		      r->diesel ? "fuel" : "at the pantograph", kwh(r->energy_input_J),
-		      r->distance_m >= TS_RES_LENGTH_M ? kwh(r->energy_input_J) / (r->distance_m / 1000)
+		      r->diesel ? "fuel" : "at the pantograph", ts_kwh(r->energy_input_J),
+		      r->distance_m >= TS_RES_LENGTH_M ? ts_kwh(r->energy_input_J) / (r->distance_m / 1000)
 							 : 0);
 	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
 	text_stops(b, r);
@@ -179,11 +174,11 @@ static void text_tt_section(struct ts_buf *b, const struct ts_timetable *tt,
 	char p1[32], p2[32];
 	ts_buf_printf(b, "%-10.10s %-10.10s %9.1f %9.1f %8.1f %s %10.1f", rt->stops[i].name,
 		      rt->stops[i + 1].name, s->scheduled_s, s->eco.minimum_s, slack,
-		      pct(p1, sizeof p1, 7, slack, s->eco.minimum_s), kwh(s->eco.energy_minimum_J));
+		      pct(p1, sizeof p1, 7, slack, s->eco.minimum_s), ts_kwh(s->eco.energy_minimum_J));
 	if (c->eco)
 		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s %-7s", s->eco.eco_s,
-			      kwh(s->eco.energy_eco_J), kwh(s->eco.energy_linear_J),
-			      kwh(s->eco.energy_mareco_J),
+			      ts_kwh(s->eco.energy_eco_J), ts_kwh(s->eco.energy_linear_J),
+			      ts_kwh(s->eco.energy_mareco_J),
 			      pct(p2, sizeof p2, 7, s->eco.energy_minimum_J - s->eco.energy_eco_J,
 				  s->eco.energy_minimum_J),
 			      s->eco.eco_method);
@@ -234,10 +229,10 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 	double E_min = c->totals.energy_minimum_J, E_eco = c->totals.energy_eco_J;
 	char p1[32], p2[32];
 	ts_buf_printf(b, "%-10s %-10s %9.1f %9.1f %8.1f %s %10.1f", "total", "", T_sch, T_min,
-		      T_sch - T_min, pct(p1, sizeof p1, 7, T_sch - T_min, T_min), kwh(E_min));
+		      T_sch - T_min, pct(p1, sizeof p1, 7, T_sch - T_min, T_min), ts_kwh(E_min));
 	if (c->eco)
-		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s", c->totals.eco_s, kwh(E_eco),
-			      kwh(c->totals.energy_linear_J), kwh(c->totals.energy_mareco_J),
+		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s", c->totals.eco_s, ts_kwh(E_eco),
+			      ts_kwh(c->totals.energy_linear_J), ts_kwh(c->totals.energy_mareco_J),
 			      pct(p2, sizeof p2, 7, E_min - E_eco, E_min));
 	text_tt_stops(b, tt, c);
 }
@@ -274,7 +269,7 @@ void ts_report_maxload_text(struct ts_buf *b, const struct ts_maxload_query *q,
 		      r->wagon_gross_kg / 1000);
 	ts_buf_printf(b, "limited by         %s, %s\n", ts_bind_name(r->limited_by), r->where);
 	char at[32];
-	snprintf(at, sizeof at, "%g km/h", q->speed_mps * 3.6);
+	snprintf(at, sizeof at, "%g km/h", ts_kmh(q->speed_mps));
 	if (q->steady && r->limited_by == TS_BIND_START)
 		ts_buf_printf(b, "running at %-7s effort %.2f kN, resistance %.2f kN (the "
 				 "start binds)\n", at, r->effort_N / 1000, r->resistance_N / 1000);
@@ -338,7 +333,7 @@ void ts_report_maxload_table_text(struct ts_buf *b, const struct ts_maxload_tabl
 	ts_buf_printf(b, "permille");
 	for (size_t j = 0; j < t->nspeeds; j++) {
 		char h[32];
-		snprintf(h, sizeof h, "%g km/h", t->speeds_mps[j] * 3.6);
+		snprintf(h, sizeof h, "%g km/h", ts_kmh(t->speeds_mps[j]));
 		ts_buf_printf(b, "%15s", h);
 	}
 	ts_buf_printf(b, "\n");
@@ -386,10 +381,10 @@ void ts_report_maxgrade_table_text(struct ts_buf *b, const struct ts_maxgrade_ta
 	for (size_t j = 0; j < t->nspeeds; j++) {
 		const struct ts_maxgrade_cell *c = &t->cells[j];
 		if (c->found)
-			ts_buf_printf(b, "%9g %12.3f  %s\n", c->speed_mps * 3.6, c->res.gradient_permille,
+			ts_buf_printf(b, "%9g %12.3f  %s\n", ts_kmh(c->speed_mps), c->res.gradient_permille,
 				      ts_bind_name(c->res.limited_by));
 		else
-			ts_buf_printf(b, "%9g %12s  %s\n", c->speed_mps * 3.6, "-", c->res.where);
+			ts_buf_printf(b, "%9g %12s  %s\n", ts_kmh(c->speed_mps), "-", c->res.where);
 	}
 }
 
@@ -413,7 +408,7 @@ void ts_report_forces_text(struct ts_buf *b, const struct ts_train *t, const str
 	ts_buf_printf(b, "train            %s: %.1f t, %zu traction unit%s, adhesive mass %.1f t\n",
 		      t->spec, t->mass_kg / 1000, t->traction_units,
 		      t->traction_units == 1 ? "" : "s", t->adhesive_mass_kg / 1000);
-	ts_buf_printf(b, "speed            %.2f km/h\n", f->speed_mps * 3.6);
+	ts_buf_printf(b, "speed            %.2f km/h\n", ts_kmh(f->speed_mps));
 	if (isinf(radius_m))
 		ts_buf_printf(b, "place            gradient %.2f permille, straight track\n",
 			      f->w_gradient_permille);

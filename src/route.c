@@ -19,7 +19,7 @@
 #define MAX_DWELL_S 86400.0
 /* the most a limit may be: no line is built for more (ts_units_in_range
  * makes "600 km/h" itself meet it) */
-#define MAX_LIMIT_MPS (600 / 3.6)
+#define MAX_LIMIT_MPS (600 / TS_KMH_PER_MPS)
 /* what a message says of the resolution (TS_RES_LENGTH_M) */
 #define RES_WHY "(positions and lengths are resolved to 1 mm)"
 
@@ -73,7 +73,7 @@ struct csvprof {
 static const struct csvprof csv_gradient = {"gradient", {"gradient_permille", NULL, NULL},
 					    {1, 0, 0}, TS_Q_PERMILLE};
 static const struct csvprof csv_limit = {"speed limit", {"limit_kmh", "limit_mps", NULL},
-					 {1 / 3.6, 1, 0}, TS_Q_SPEED};
+					 {1 / TS_KMH_PER_MPS, 1, 0}, TS_Q_SPEED};
 
 static enum ts_status push_piece(struct ts_piece **p, size_t *n, size_t *cap, double from,
 				 double v, struct ts_err *e)

@@ -577,8 +577,8 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
 			 "the minimum speed of %.1f km/h never comes into force: between the first "
 			 "and the last stop the ceiling (the speed limits under the train, and its "
-			 "maximum of %.1f km/h) is at most %.1f km/h", s->su->o.min_speed_mps * 3.6,
-			 s->su->train->max_speed_mps * 3.6, cmax * 3.6);
+			 "maximum of %.1f km/h) is at most %.1f km/h", ts_kmh(s->su->o.min_speed_mps),
+			 ts_kmh(s->su->train->max_speed_mps), ts_kmh(cmax));
 	double v0 = s->su->o.entry_speed_mps > 0 ? s->su->o.entry_speed_mps : 0;
 	int moved = v0 > 0;
 

@@ -341,7 +341,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 						s->su->brake_force_N);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train cannot hold %.1f km/h at %s on %.1f permille: %s",
-						  v * 3.6, where, f.w_grad, needs);
+						  ts_kmh(v), where, f.w_grad, needs);
 			}
 		}
 		return TS_OK;
@@ -790,7 +790,7 @@ static enum ts_status creep_stall(struct run *u, double t_run0, struct ts_err *e
 	ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 	return ts_err_set(e, TS_ERR_PHYSICS,
 			  "train stalls at %s on %.1f permille: at %.2f km/h, which it cannot pass, "
-			  "it %s", sf.where, sf.w_grad, STALL_SPEED_MPS * 3.6, needs);
+			  "it %s", sf.where, sf.w_grad, ts_kmh(STALL_SPEED_MPS), needs);
 }
 
 /* Below the minimum speed where the rule is in force, and unable to pass
@@ -814,14 +814,14 @@ static enum ts_status check_short(struct run *u, int crossing, double t_run0, st
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "train cannot reach the minimum speed of %.1f km/h beyond %s (%.1f "
 				  "permille there): from there on the resistance at %.1f km/h exceeds "
-				  "its effort at %.1f km/h, %.1f kN (it runs at %.1f km/h)", vmin * 3.6,
-				  sf.where, sf.w_grad, m.u * 3.6, m.u * 3.6, sf.F / 1000, v * 3.6);
+				  "its effort at %.1f km/h, %.1f kN (it runs at %.1f km/h)", ts_kmh(vmin),
+				  sf.where, sf.w_grad, ts_kmh(m.u), ts_kmh(m.u), sf.F / 1000, ts_kmh(v));
 	char needs[200];
 	ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 	return ts_err_set(e, TS_ERR_PHYSICS,
 			  "train cannot reach the minimum speed of %.1f km/h at %s on %.1f permille: "
-			  "at %.1f km/h it %s (it runs at %.1f km/h there)", vmin * 3.6, sf.where,
-			  sf.w_grad, m.u * 3.6, needs, v * 3.6);
+			  "at %.1f km/h it %s (it runs at %.1f km/h there)", ts_kmh(vmin), sf.where,
+			  sf.w_grad, ts_kmh(m.u), needs, ts_kmh(v));
 }
 
 /* The section loop's state across CVODE's returns. */
@@ -876,7 +876,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 		sim_km(where, sizeof where, u->y[Y_S]);
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "train makes no progress at %s (%.3f km/h after %.0f s)",
-				  where, u->y[Y_V] * 3.6, u->t - t0);
+				  where, ts_kmh(u->y[Y_V]), u->t - t0);
 	}
 	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
 		/* the event root missed (a root function too small for
@@ -918,7 +918,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 			ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 			return ts_err_set(e, TS_ERR_PHYSICS,
 					  "train falls below the minimum speed of %.1f km/h at "
-					  "%s on %.1f permille: %s", s->su->o.min_speed_mps * 3.6,
+					  "%s on %.1f permille: %s", ts_kmh(s->su->o.min_speed_mps),
 					  sf.where, sf.w_grad, needs);
 		}
 		/* below V (a fall through it, or F(V) falling short of
@@ -1001,7 +1001,7 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 				sim_km(where, sizeof where, u->y[Y_S]);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train makes no progress at %s (%.3f km/h after %.0f s)",
-						  where, u->y[Y_V] * 3.6, u->t - t0);
+						  where, ts_kmh(u->y[Y_V]), u->t - t0);
 			}
 			if (pe == END_CURVE)
 				hint = TS_REG_BRAKE;

@@ -62,7 +62,7 @@ static const struct veh_range {
 	{"adhesive_mass", TS_Q_MASS, 100, 1e7, "0.1 t to 10000 t"},
 	{"max_axle_load", TS_Q_MASS, 100, 1e5, "0.1 t to 100 t"},
 	{"length", TS_Q_LENGTH, 0.5, 1000, "0.5 m to 1000 m"},
-	{"max_speed", TS_Q_SPEED, 1 / 3.6, 1000 / 3.6, "1 km/h to 1000 km/h"},
+	{"max_speed", TS_Q_SPEED, 1 / TS_KMH_PER_MPS, 1000 / TS_KMH_PER_MPS, "1 km/h to 1000 km/h"},
 	{"power", TS_Q_POWER, 1e3, 1e9, "1 kW to 1 GW"},
 	{"auxiliary_power", TS_Q_POWER, 0, 1e8, "0 W to 100 MW"},
 	{"starting_effort", TS_Q_FORCE, 100, 1e7, "100 N to 10 MN"},

@@ -81,6 +81,32 @@ int ts_units_parse_specific(const char *text, struct ts_specific *out, char *why
 #define TS_RES_LENGTH_M 1e-3
 #define TS_RES_SPEED_MPS 1e-6
 
+/* The units results are shown in: a km/h is 1/3.6 m/s (1000 m in 3600 s),
+ * a kWh is 3.6e6 J (1000 W for 3600 s).  The constants serve where a
+ * constant expression is needed (a table, a bound); elsewhere the
+ * functions below. */
+#define TS_KMH_PER_MPS 3.6
+#define TS_J_PER_KWH 3.6e6
+
+/** @speed_mps in km/h: @speed_mps x 3.6, rounded as that product. */
+static inline double ts_kmh(double speed_mps)
+{
+	return speed_mps * TS_KMH_PER_MPS;
+}
+
+/** @speed_kmh in m/s: @speed_kmh / 3.6, rounded as that quotient (which
+ * need not be the double of @speed_kmh x (1/3.6)). */
+static inline double ts_mps(double speed_kmh)
+{
+	return speed_kmh / TS_KMH_PER_MPS;
+}
+
+/** @energy_J in kWh: @energy_J / 3.6e6, rounded as that quotient. */
+static inline double ts_kwh(double energy_J)
+{
+	return energy_J / TS_J_PER_KWH;
+}
+
 /**
  * Whether @x lies in [@lo, @hi], each end widened by four units in the last
  * place of its own magnitude: a bound written in another unit than SI

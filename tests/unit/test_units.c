@@ -417,6 +417,25 @@ static void test_names(void)
 	CHECK_STR(why, "'82.2' has ", "truncated to 11 bytes");
 }
 
+/* The conversions of results (ts_kmh, ts_mps, ts_kwh), exact where the
+ * hand calculation is: 25 m/s x 3.6 = 90 km/h and back; 1 kWh = 3.6e6 J,
+ * 1.8e9 J = 1.8e9 / 3.6e6 = 500 kWh. */
+static void test_result_units(void)
+{
+	CHECK(ts_kmh(25) == 90, "25 m/s: %.17g km/h, want 90", ts_kmh(25));
+	CHECK(ts_mps(90) == 25, "90 km/h: %.17g m/s, want 25", ts_mps(90));
+	CHECK(ts_kwh(3.6e6) == 1, "3.6e6 J: %.17g kWh, want 1", ts_kwh(3.6e6));
+	CHECK(ts_kwh(1.8e9) == 500, "1.8e9 J: %.17g kWh, want 500", ts_kwh(1.8e9));
+	CHECK(ts_kmh(0) == 0 && ts_kwh(0) == 0, "zero stays zero");
+	/* km/h to m/s divides by 3.6: 600 / 3.6 rounds to 166.66666666666666,
+	 * while 600 x (1/3.6), the product with the rounded reciprocal, rounds
+	 * one unit in the last place above it (units.h, ts_units_in_range) */
+	CHECK(ts_mps(600) == 600 / 3.6 && ts_mps(600) < 600 * (1 / 3.6),
+	      "600 km/h: %.17g m/s, want 600 / 3.6 = 166.66666666666666", ts_mps(600));
+	CHECK(600 / TS_KMH_PER_MPS == ts_mps(600) && TS_J_PER_KWH == 3.6e6,
+	      "the constants are the functions' factors");
+}
+
 int main(void)
 {
 	check_traps();
@@ -428,5 +447,6 @@ int main(void)
 	test_default_unit();
 	test_names();
 	test_in_range();
+	test_result_units();
 	return check_done("test_units");
 }
