@@ -396,7 +396,7 @@ static void merge_stats(struct ts_sim_result *r, const struct ts_sim_result *l, 
 		r->min_speed_low_at_m = l->min_speed_low_at_m;
 		r->min_speed_low_gradient_permille = l->min_speed_low_gradient_permille;
 	}
-	if (l->min_speed_short.short_N > r->min_speed_short.short_N + 1e-6)
+	if (l->min_speed_short.short_N > r->min_speed_short.short_N + EPS_SHORT_N)
 		r->min_speed_short = l->min_speed_short;
 	if (l->brake_capped_m > 0) {
 		if (!(r->brake_capped_m > 0) ||
@@ -451,7 +451,7 @@ static double in_force_length(const struct ts_sim *s, double *cmax)
 			x1 = b;
 		if (x1 > x0 && c->val[k] > *cmax)
 			*cmax = c->val[k];
-		if (x1 > x0 && c->val[k] >= vmin - 1e-9)
+		if (x1 > x0 && c->val[k] >= vmin - EPS_SPEED_MPS)
 			len += x1 - x0;
 	}
 	return len;

@@ -87,8 +87,8 @@ static int curve_push(struct bcurve *c, double x, double v, double a)
 
 static double event_before(const struct ts_track *tk, double x)
 {
-	size_t k = ts_track_next_event(tk, x - 1e-9);
-	while (k > 0 && tk->events[k - 1] >= x - 1e-9)
+	size_t k = ts_track_next_event(tk, x - EPS_POS_M);
+	while (k > 0 && tk->events[k - 1] >= x - EPS_POS_M)
 		k--;
 	return k > 0 ? tk->events[k - 1] : -INFINITY;
 }
@@ -126,7 +126,7 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
 			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 		if (!(f.a < 0))
 			return cannot_brake(s, &f, y[Y_S], e);
-		if (y[Y_S] <= s0 + 1e-9 || y[Y_V] >= vmax)
+		if (y[Y_S] <= s0 + EPS_POS_M || y[Y_V] >= vmax)
 			break;
 		sim_lock_at(s, y[Y_S], -1); /* going backwards: the piece behind */
 		/* the piece behind an event may be a descent the brakes cannot hold:
@@ -294,7 +294,7 @@ double sim_brake_k_at(const struct ts_sim *s, double x)
 	size_t lo = 0, hi = s->su->ntargets;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->su->target_x[mid] <= x + 1e-9)
+		if (s->su->target_x[mid] <= x + EPS_POS_M)
 			lo = mid + 1;
 		else
 			hi = mid;
@@ -310,7 +310,7 @@ const struct bcurve *sim_curve_ahead(const struct ts_sim *s, double x)
 	size_t lo = 0, hi = s->su->ncurves;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->su->curves[mid].x_t <= x + 1e-9)
+		if (s->su->curves[mid].x_t <= x + EPS_POS_M)
 			lo = mid + 1;
 		else
 			hi = mid;

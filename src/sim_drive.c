@@ -220,7 +220,7 @@ static double note_short(struct run *u)
 	struct ts_sim_result *r = u->r;
 	/* the first place of the largest shortfall: a tie (the whole train on
 	 * one gradient) keeps the earlier place */
-	if (d > r->min_speed_short.short_N + 1e-6) {
+	if (d > r->min_speed_short.short_N + EPS_SHORT_N) {
 		r->min_speed_short.short_N = d;
 		r->min_speed_short.at_m = u->y[Y_S];
 		r->min_speed_short.gradient_permille = m.w_grad;
@@ -272,14 +272,14 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	enum ts_regime before = s->reg;
 	enum ts_status st = choose(u, stop, hint, braking, e);
 	double vmin = s->su->o.min_speed_mps;
-	s->mforce = vmin > 0 && s->reg == TS_REG_ACCEL && s->ceiling_mps >= vmin - 1e-9;
+	s->mforce = vmin > 0 && s->reg == TS_REG_ACCEL && s->ceiling_mps >= vmin - EPS_SPEED_MPS;
 	if (s->reg == TS_REG_BRAKE) {
 		/* losing speed under full effort until braking: a lowest point
 		 * (holding a ceiling is not) */
 		if (before == TS_REG_ACCEL)
 			note_low(u);
 		s->armed = 0;
-	} else if (vmin > 0 && s->ceiling_mps < vmin - 1e-9) {
+	} else if (vmin > 0 && s->ceiling_mps < vmin - EPS_SPEED_MPS) {
 		s->armed = 0; /* the rule is out of force under a lower ceiling */
 	} else if (vmin > 0 && u->y[Y_V] >= vmin) {
 		s->armed = 1;
@@ -292,12 +292,12 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 {
 	struct ts_sim *s = u->s;
 	double x = u->y[Y_S], v = u->y[Y_V];
-	size_t k = ts_track_next_event(&s->su->tk, x + 1e-9);
+	size_t k = ts_track_next_event(&s->su->tk, x + EPS_POS_M);
 	s->next_x = k < s->su->tk.nevents && s->su->tk.events[k] < s->seg_end ? s->su->tk.events[k]
 									      : s->seg_end;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
-		s->reg = x >= s->coast_x - 1e-9 ? TS_REG_COAST : TS_REG_ACCEL;
+		s->reg = x >= s->coast_x - EPS_POS_M ? TS_REG_COAST : TS_REG_ACCEL;
 		return TS_OK;
 	}
 	if (hint == TS_REG_BRAKE || braking ||
@@ -312,12 +312,12 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 	}
 	struct fstate f;
 	char where[32];
-	int coasting = x >= s->coast_x - 1e-9;
-	if (s->coast_x > x + 1e-9 && s->coast_x < s->next_x)
+	int coasting = x >= s->coast_x - EPS_POS_M;
+	if (s->coast_x > x + EPS_POS_M && s->coast_x < s->next_x)
 		s->next_x = s->coast_x;
 	if (coasting) {
 		/* no traction: hold a limit downhill with the brakes, else coast */
-		if (v >= s->ceiling_mps - 1e-9 && hint != TS_REG_ACCEL &&
+		if (v >= s->ceiling_mps - EPS_SPEED_MPS && hint != TS_REG_ACCEL &&
 		    sim_resistance(s, x, s->ceiling_mps, &f) <= 0) {
 			u->y[Y_V] = s->ceiling_mps;
 			s->reg = TS_REG_HOLD;
@@ -326,7 +326,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 		}
 		return TS_OK;
 	}
-	if (v >= s->ceiling_mps - 1e-9) {
+	if (v >= s->ceiling_mps - EPS_SPEED_MPS) {
 		u->y[Y_V] = v = s->ceiling_mps;
 		double W = sim_resistance(s, x, v, &f);
 		s->reg = sim_available(s, v) >= W ? TS_REG_HOLD : TS_REG_ACCEL;
@@ -384,7 +384,7 @@ static void kink_piece(struct ts_sim *s, double x, double v)
 		j++;
 	/* k[j - 1] <= v < k[j] */
 	double lo = j ? k[j - 1] : -INFINITY, hi = j < n ? k[j] : INFINITY;
-	const double eps = 1e-9 * (1 + v);
+	const double eps = EPS_SPEED_MPS * (1 + v);
 	if (j && v - lo < eps) {
 		struct fstate f;
 		sim_forces(s, TS_REG_ACCEL, x, v, &f);
@@ -474,7 +474,7 @@ static enum phase_end hold_phase(struct run *u)
 	}
 	struct fstate f;
 	int point = s->su->tk.train_length_m <= 0;
-	double F = x0 >= s->coast_x - 1e-9 ? 0 : sim_available(s, v);
+	double F = x0 >= s->coast_x - EPS_POS_M ? 0 : sim_available(s, v);
 	double W0 = sim_resistance(s, x0, v, &f);
 	double W1 = point ? W0 : sim_resistance(s, x1, v, &f);
 	if (W1 > F && W1 > W0) {
@@ -878,7 +878,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 				  "train makes no progress at %s (%.3f km/h after %.0f s)",
 				  where, ts_kmh(u->y[Y_V]), u->t - t0);
 	}
-	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
+	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + EPS_POS_M * (1 + fabs(s->next_x))) {
 		/* the event root missed (a root function too small for
 		 * CVODE's sign test): the course would leave its section */
 		char where[32], at[32];

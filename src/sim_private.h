@@ -21,6 +21,16 @@ enum { G_EVENT, G_1, G_2, G_3, G_MIN, G_ACC, G_CREEP, G_KINK, G_MINF, NG };
 #define MAX_STEPS_PER_RUN 5000000L
 #define MAX_SEGMENT_TIME_S 1e7
 #define TS_MAX_THREADS 4
+/* Tolerances the simulator's files share, each in its unit: within one, a
+ * state that reached a boundary by root-finding or by rounding is on it,
+ * not a hair before it (scaled by 1 + |value| where the value may be large) */
+/* m: at an event, a braking target, the coasting point or a stretch's start */
+#define EPS_POS_M 1e-9
+/* m/s: at a ceiling, the minimum speed or a kink of the effort */
+#define EPS_SPEED_MPS 1e-9
+/* N: a shortfall under the minimum-speed rule larger by no more than this
+ * is a tie (the earlier place stays) */
+#define EPS_SHORT_N 1e-6
 /* the line terms locked between events: gradient, line (curves, switches),
  * aero (the factor on c v^2), open (the open-air share of the headwind terms) */
 enum { L_GRAD, L_LINE, L_AERO, L_OPEN, NLOCK };
