@@ -217,6 +217,10 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 					  "resolution of 1 mm", route->stops[i].name,
 					  route->stops[i + 1].name,
 					  route->stops[i + 1].at_m - route->stops[i].at_m);
+	if (!(opts->rtol > 0 && opts->rtol < TS_SIM_RTOL_MAX))
+		return ts_err_set(e, TS_ERR_INPUT,
+				  "the relative tolerance rtol %g is out of range (expected more "
+				  "than 0 and less than %g)", opts->rtol, TS_SIM_RTOL_MAX);
 	struct ts_sim *s = calloc(1, sizeof *s);
 	struct sim_setup *su = calloc(1, sizeof *su);
 	if (!s || !su) {
@@ -228,8 +232,6 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 	s->own->route = route;
 	s->own->train = train;
 	s->own->o = *opts;
-	if (!(s->own->o.rtol > 0 && s->own->o.rtol < 1e-2))
-		s->own->o.rtol = 1e-8;
 	enum ts_status st = prepare(s, train, e);
 	if (st)
 		goto fail;

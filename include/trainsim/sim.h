@@ -18,7 +18,8 @@ const char *ts_regime_name(enum ts_regime r);
 struct ts_sim_opts {
 	struct ts_phys_opts phys;
 	enum ts_mass_model mass_model;
-	double rtol;              /* CVODE relative tolerance */
+	double rtol;              /* CVODE relative tolerance: more than 0 and less
+				     than TS_SIM_RTOL_MAX (TS_SIM_OPTS_INIT: 1e-8) */
 	int record;               /* keep the driving course (trace) */
 	double min_speed_mps;     /* > 0: the minimum-speed rule.  Wherever the ceiling
 				     allows this speed and the train runs under full
@@ -43,6 +44,9 @@ struct ts_sim_opts {
 					ts_phys_default_start_accel_mps2; 0: the physics alone) */
 };
 #define TS_SIM_OPTS_INIT {TS_PHYS_OPTS_INIT, TS_MASS_STRIP, 1e-8, 0, 0, 0, 0, 0, 0, 0, -1}
+/* ts_sim_new refuses an rtol of this or more (the command line's --rtol
+ * takes 1e-14 to 1e-3) */
+#define TS_SIM_RTOL_MAX 1e-2
 
 /** One row of the driving course: an integrator output point or an event. */
 struct ts_trace_row {
@@ -162,7 +166,9 @@ struct ts_sim;
 
 /**
  * Prepare runs of @train over @route.  Both are borrowed and must outlive
- * the handle.  On failure *out is NULL.
+ * the handle; @opts is copied.  TS_ERR_INPUT for an @opts->rtol that is
+ * not more than 0 and less than TS_SIM_RTOL_MAX (0 is no default: start
+ * from TS_SIM_OPTS_INIT).  On failure *out is NULL.
  */
 enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *train,
 			  const struct ts_sim_opts *opts, struct ts_sim **out, struct ts_err *e);

@@ -737,6 +737,55 @@ static void resolution(void)
 	done(&u);
 }
 
+/* An rtol outside (0, TS_SIM_RTOL_MAX = 1e-2) is refused by ts_sim_new
+ * with TS_ERR_INPUT and no handle (before, it became 1e-8 unseen); the
+ * ends inside are taken. */
+static void rtol_range(void)
+{
+	struct setup u;
+	struct ts_sim_opts o = TS_SIM_OPTS_INIT;
+	enum ts_status st = run(&u, "tests/data/routes/flat.yaml", "rolling_stock", "el18", &o);
+	CHECK(st == TS_OK, "flat: %s", u.e.msg);
+	ts_sim_free(u.sim);
+	u.sim = NULL;
+	const double bad[] = {0, -1e-8, 1e-2, 0.5, INFINITY, NAN};
+	for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+		o.rtol = bad[k];
+		ts_err_init(&u.e);
+		/* NaN fails the range test by comparison, which raises the
+		 * invalid flag: the trap off for it alone */
+		if (isnan(bad[k]))
+			fedisableexcept(FE_INVALID);
+		st = ts_sim_new(u.route, u.train, &o, &u.sim, &u.e);
+		if (isnan(bad[k])) {
+			feclearexcept(FE_INVALID);
+			check_traps();
+		}
+		CHECK(st == TS_ERR_INPUT && !u.sim && strstr(u.e.msg, "is out of range (expected more "
+								   "than 0 and less than 0.01)"),
+		      "rtol %g: status %d, '%s'", bad[k], (int)st, u.e.msg);
+		ts_sim_free(u.sim);
+		u.sim = NULL;
+	}
+	o.rtol = 0;
+	ts_err_init(&u.e);
+	ts_sim_new(u.route, u.train, &o, &u.sim, &u.e);
+	CHECK_STR(u.e.msg,
+		  "the relative tolerance rtol 0 is out of range (expected more than 0 and less "
+		  "than 0.01)",
+		  "rtol 0");
+	const double good[] = {1e-14, 1e-3, 0.0099};
+	for (size_t k = 0; k < sizeof good / sizeof good[0]; k++) {
+		o.rtol = good[k];
+		ts_err_init(&u.e);
+		st = ts_sim_new(u.route, u.train, &o, &u.sim, &u.e);
+		CHECK(st == TS_OK && u.sim, "rtol %g: status %d, '%s'", good[k], (int)st, u.e.msg);
+		ts_sim_free(u.sim);
+		u.sim = NULL;
+	}
+	done(&u);
+}
+
 int main(void)
 {
 	check_traps();
@@ -761,5 +810,6 @@ int main(void)
 	min_speed_fall();
 	curve_hold();
 	resolution();
+	rtol_range();
 	return check_done("sim");
 }
