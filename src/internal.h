@@ -74,7 +74,8 @@ enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e);
 /** The next line with content from *@cursor, cut off in place at its
  * newline; blank lines and # comments are skipped.  *@lineno counts every
  * line taken, so it is the returned line's number (or, at the end, the
- * file's count of lines).  NULL at the end. */
+ * file's count of lines, the empty one after a final newline included:
+ * 2 for "a\n").  NULL at the end. */
 char *ts_csv_next_line(char **cursor, int *lineno);
 /** Split @line at commas in place into at most @max fields @f, blanks and
  * a carriage return trimmed; returns the number of fields found (which may
