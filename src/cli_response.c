@@ -348,15 +348,9 @@ static void text_loads(struct ts_buf *b, const char *label, const struct ts_dyn_
 static int run_vehicle(const struct cli_dyn *a, const struct ts_train *t,
 		       const struct ts_vehicle **veh, double *ahead, struct ts_err *e)
 {
-	size_t g = 0;
+	size_t g;
 	*ahead = 0;
-	for (; g < t->ngroups; g++) {
-		const struct ts_vehicle *v = t->groups[g].v;
-		if (a->vehicle ? !strcmp(v->id, a->vehicle) : v->suspension.present)
-			break;
-		*ahead += t->groups[g].count * v->length_m;
-	}
-	if (g == t->ngroups) {
+	if (!ts_train_find(t, a->vehicle, &g, ahead)) {
 		if (a->vehicle)
 			return cli_usage("response", "vehicle '%s' is not in train '%s'", a->vehicle,
 					 t->spec);

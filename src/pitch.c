@@ -663,18 +663,19 @@ done:
 enum ts_status ts_pitch_pick(const struct ts_train *t, const char *id, size_t *group,
 			     struct ts_err *e)
 {
-	for (size_t i = 0; i < t->ngroups; i++) {
-		const struct ts_vehicle *v = t->groups[i].v;
-		if (id ? strcmp(v->id, id) != 0 : !v->suspension.present)
-			continue;
-		if (!v->suspension.present)
-			return ts_err_set(e, TS_ERR_INPUT,
-					  "vehicle '%s' has no suspension block (body_mass, "
-					  "pitch_inertia, unsprung_mass, front, rear)", v->id);
-		*group = i;
-		return TS_OK;
+	size_t i;
+	if (!ts_train_find(t, id, &i, NULL)) {
+		if (id)
+			return ts_err_set(e, TS_ERR_INPUT, "vehicle '%s' is not in train '%s'", id,
+					  t->spec);
+		return ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block",
+				  t->spec);
 	}
-	if (id)
-		return ts_err_set(e, TS_ERR_INPUT, "vehicle '%s' is not in train '%s'", id, t->spec);
-	return ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block", t->spec);
+	const struct ts_vehicle *v = t->groups[i].v;
+	if (!v->suspension.present)
+		return ts_err_set(e, TS_ERR_INPUT,
+				  "vehicle '%s' has no suspension block (body_mass, "
+				  "pitch_inertia, unsprung_mass, front, rear)", v->id);
+	*group = i;
+	return TS_OK;
 }

@@ -522,6 +522,16 @@ static void runs(void)
 	ts_err_init(&e);
 	CHECK(ts_pitch_pick(c.t, "el18", &g, &e) == TS_ERR_INPUT, "el18 not in the train");
 	CHECK_STR(e.msg, "vehicle 'el18' is not in train 'pitch_loco + const_effort'", "not in train");
+	/* the first with a suspension, in a train with none */
+	struct ts_train *bare = NULL;
+	ts_err_init(&e);
+	CHECK(ts_train_build(c.st, "const_effort", &bare, &e) == TS_OK, "const_effort: %s", e.msg);
+	if (bare) {
+		CHECK(ts_pitch_pick(bare, NULL, &g, &e) == TS_ERR_INPUT, "none with a suspension");
+		CHECK_STR(e.msg, "no vehicle of train 'const_effort' has a suspension block",
+			  "none with a suspension: message");
+	}
+	ts_train_free(bare);
 	ts_err_init(&e);
 	CHECK(ts_pitch_check_load_transfer(c.t, &e) == TS_OK, "a unit with a suspension");
 	run_done(&c);
