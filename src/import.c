@@ -156,15 +156,9 @@ static void mark(struct lmap *lm, const struct ts_buf *b, const struct ts_ynode 
 		lm->line += b->data[lm->counted] == '\n';
 	if (lm->n && lm->m[lm->n - 1].line == lm->line)
 		lm->n--;
-	if (lm->n == lm->cap) {
-		size_t nc = lm->cap ? 2 * lm->cap : 64;
-		struct lmark *nm = realloc(lm->m, nc * sizeof *nm);
-		if (!nm) {
-			lm->failed = 1;
-			return;
-		}
-		lm->m = nm;
-		lm->cap = nc;
+	if (TS_GROW(lm->m, lm->cap, lm->n + 1, 64)) {
+		lm->failed = 1;
+		return;
 	}
 	lm->m[lm->n++] = (struct lmark){lm->line, n->line, n->col};
 }
@@ -820,7 +814,7 @@ static enum ts_status osrd_stock(const struct ts_ydoc *d, struct ts_buf *b, stru
 	char id[64];
 	safe_id(id, sizeof id, name);
 	/* how heavy the rolling resistance is: daN per tonne at 100 km/h */
-	double v100 = 100 / 3.6, per_t = (A + B * v100 + C * v100 * v100) / 10 / (mass / 1000);
+	double v100 = ts_mps(100), per_t = (A + B * v100 + C * v100 * v100) / 10 / (mass / 1000);
 	char c1[600], c2[600];
 	mark(lm, b, r);
 	ts_buf_printf(b, "# Converted by trainsim from %s (OSRD railjson rolling stock %s).\n",

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "grow.h"
 #include "trainsim/trainsim.h"
 #include "trainsim/output.h"
 
@@ -18,6 +19,16 @@
  * hostile file near 100 MB; a longer profile belongs in a CSV file */
 #define TS_MAX_NODES 1000000
 
+/* pi to more digits than a double holds (C11 has no M_PI) */
+#define TS_PI 3.14159265358979323846
+
+/* Three-point Gauss-Legendre on [-1, 1], exact for polynomials of degree
+ * up to 5: nodes -sqrt(3/5), 0, sqrt(3/5), weights 5/9, 8/9, 5/9
+ * (Abramowitz and Stegun, table 25.4); on [a, b] the node is
+ * a + (b - a) (1 + x) / 2 and the weight (b - a) w / 2 */
+static const double ts_gl3_x[3] = {-0.7745966692414834, 0, 0.7745966692414834};
+static const double ts_gl3_w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+
 enum ts_ykind { TS_Y_SCALAR, TS_Y_SEQ, TS_Y_MAP };
 
 /** One node of a parsed YAML document; positions count from 1. */
@@ -27,6 +38,7 @@ struct ts_ynode {
 	char *str;                 /* scalar text (TS_Y_SCALAR) */
 	int quoted;                /* a quoted scalar: its text starts one column later */
 	size_t n;                  /* items; a map holds key, value, key, value ... */
+	size_t cap;                /* room for items */
 	struct ts_ynode **items;
 };
 
@@ -62,7 +74,8 @@ enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e);
 /** The next line with content from *@cursor, cut off in place at its
  * newline; blank lines and # comments are skipped.  *@lineno counts every
  * line taken, so it is the returned line's number (or, at the end, the
- * file's count of lines).  NULL at the end. */
+ * file's count of lines, the empty one after a final newline included:
+ * 2 for "a\n").  NULL at the end. */
 char *ts_csv_next_line(char **cursor, int *lineno);
 /** Split @line at commas in place into at most @max fields @f, blanks and
  * a carriage return trimmed; returns the number of fields found (which may

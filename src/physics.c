@@ -24,8 +24,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "trainsim/physics.h"
 #include "trainsim/pitch_static.h"
+#include "trainsim/units.h"
 
 double ts_phys_curve_permille(double radius_m, enum ts_curve_model m)
 {
@@ -67,7 +69,7 @@ double ts_table_eval(const struct ts_table *t, double x)
 
 double ts_phys_adhesion_mu(const struct ts_adhesion *a, double v_mps)
 {
-	double v_kmh = v_mps * 3.6;
+	double v_kmh = ts_kmh(v_mps);
 	switch (a->model) {
 	case TS_ADH_CHAPTER:
 		return 0.139 + 4.48 / (v_kmh + 34.2);
@@ -229,14 +231,8 @@ static int kink_shows(const struct ts_vehicle *u, const struct ts_phys_opts *o, 
 
 static int push_speed(double **a, size_t *n, size_t *cap, double v)
 {
-	if (*n == *cap) {
-		size_t nc = *cap ? 2 * *cap : 32;
-		double *na = realloc(*a, nc * sizeof *na);
-		if (!na)
-			return -1;
-		*a = na;
-		*cap = nc;
-	}
+	if (TS_GROW(*a, *cap, *n + 1, 32))
+		return -1;
 	(*a)[(*n)++] = v;
 	return 0;
 }

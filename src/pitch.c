@@ -72,7 +72,6 @@
 #include "ode.h"
 #include "trainsim/pitch.h"
 
-#define PI 3.14159265358979323846
 #define ATOL 1e-12                 /* m, rad, m/s, rad/s: far below any response */
 #define MAX_STEPS_TOTAL 50000000L  /* the whole history */
 
@@ -222,7 +221,7 @@ enum ts_status ts_pitch_modes(const struct ts_suspension *s, struct ts_pitch_mod
 		if (q[lead] < 0)
 			norm = -norm;
 		out[k].name = names[big];
-		out[k].f_hz = sqrt(w2[c] > 0 ? w2[c] : 0) / (2 * PI);
+		out[k].f_hz = sqrt(w2[c] > 0 ? w2[c] : 0) / (2 * TS_PI);
 		for (int i = 0; i < 3; i++)
 			out[k].shape[i] = q[i] / norm;
 	}
@@ -249,14 +248,8 @@ enum ts_status ts_pitch_history_add(struct ts_pitch_history *h, const struct ts_
 	if (!(sg->t1_s >= sg->t0_s) || (h->n && !(sg->t0_s >= h->seg[h->n - 1].t1_s)))
 		return ts_err_set(e, TS_ERR_INPUT, "force history: a piece at %.6g s is out of order",
 				  sg->t0_s);
-	if (h->n == h->cap) {
-		size_t nc = h->cap ? 2 * h->cap : 256;
-		struct ts_pitch_segment *ns = realloc(h->seg, nc * sizeof *ns);
-		if (!ns)
-			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-		h->seg = ns;
-		h->cap = nc;
-	}
+	if (TS_GROW(h->seg, h->cap, h->n + 1, 256))
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	h->seg[h->n++] = *sg;
 	return TS_OK;
 }
@@ -352,13 +345,13 @@ struct eval {
 static double zt3(const struct ts_track_profile *p, double s)
 {
 	if (p->kind == TS_ZT_SINE) {
-		double k = 2 * PI / p->wavelength_m;
+		double k = 2 * TS_PI / p->wavelength_m;
 		return -p->amplitude_m * k * k * k * cos(k * s);
 	}
 	double x = s - p->dip_at_m, L = p->dip_length_m;
 	if (x < 0 || x > L)
 		return 0;
-	double k = 2 * PI / L;
+	double k = 2 * TS_PI / L;
 	return p->dip_depth_m / 2 * k * k * k * sin(k * x);
 }
 
@@ -670,18 +663,19 @@ done:
 enum ts_status ts_pitch_pick(const struct ts_train *t, const char *id, size_t *group,
 			     struct ts_err *e)
 {
-	for (size_t i = 0; i < t->ngroups; i++) {
-		const struct ts_vehicle *v = t->groups[i].v;
-		if (id ? strcmp(v->id, id) != 0 : !v->suspension.present)
-			continue;
-		if (!v->suspension.present)
-			return ts_err_set(e, TS_ERR_INPUT,
-					  "vehicle '%s' has no suspension block (body_mass, "
-					  "pitch_inertia, unsprung_mass, front, rear)", v->id);
-		*group = i;
-		return TS_OK;
+	size_t i;
+	if (!ts_train_find(t, id, &i, NULL)) {
+		if (id)
+			return ts_err_set(e, TS_ERR_INPUT, "vehicle '%s' is not in train '%s'", id,
+					  t->spec);
+		return ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block",
+				  t->spec);
 	}
-	if (id)
-		return ts_err_set(e, TS_ERR_INPUT, "vehicle '%s' is not in train '%s'", id, t->spec);
-	return ts_err_set(e, TS_ERR_INPUT, "no vehicle of train '%s' has a suspension block", t->spec);
+	const struct ts_vehicle *v = t->groups[i].v;
+	if (!v->suspension.present)
+		return ts_err_set(e, TS_ERR_INPUT,
+				  "vehicle '%s' has no suspension block (body_mass, "
+				  "pitch_inertia, unsprung_mass, front, rear)", v->id);
+	*group = i;
+	return TS_OK;
 }

@@ -276,7 +276,7 @@ void ts_pk_ylabel(cairo_t *cr, const struct ts_pk_axes *a, double dx, const char
 	ts_pk_rgb(cr, PK_RGB_TEXT);
 	cairo_save(cr);
 	cairo_translate(cr, a->x0 - dx, (a->y0 + a->y1) / 2);
-	cairo_rotate(cr, -PK_PI / 2);
+	cairo_rotate(cr, -TS_PI / 2);
 	ts_pk_text(cr, 0, 0, 0.5, 0.5, s);
 	cairo_restore(cr);
 }
@@ -287,7 +287,7 @@ void ts_pk_ylabel_right(cairo_t *cr, const struct ts_pk_axes *a, double dx, cons
 	ts_pk_rgb(cr, PK_RGB_TEXT);
 	cairo_save(cr);
 	cairo_translate(cr, a->x1 + dx, (a->y0 + a->y1) / 2);
-	cairo_rotate(cr, PK_PI / 2);
+	cairo_rotate(cr, TS_PI / 2);
 	ts_pk_text(cr, 0, 0, 0.5, 0.5, s);
 	cairo_restore(cr);
 }
@@ -304,7 +304,7 @@ void ts_pk_title(cairo_t *cr, double x, double w, const char *head, const char *
 
 void ts_pk_circle(cairo_t *cr, double x, double y, double r_px, unsigned colour, double width_px)
 {
-	cairo_arc(cr, x, y, r_px, 0, 2 * PK_PI);
+	cairo_arc(cr, x, y, r_px, 0, 2 * TS_PI);
 	ts_pk_rgb(cr, PK_RGB_WHITE);
 	cairo_fill_preserve(cr);
 	ts_pk_rgb(cr, colour);
@@ -415,17 +415,9 @@ static int sink_put(struct sink *k, const void *data, size_t len)
 {
 	if (k->nomem)
 		return -1;
-	if (k->len + len > k->cap) {
-		size_t nc = k->cap ? 2 * k->cap : 65536;
-		while (nc < k->len + len)
-			nc *= 2;
-		unsigned char *nb = realloc(k->buf, nc);
-		if (!nb) {
-			k->nomem = 1;
-			return -1;
-		}
-		k->buf = nb;
-		k->cap = nc;
+	if (TS_GROW(k->buf, k->cap, k->len + len, 65536)) {
+		k->nomem = 1;
+		return -1;
 	}
 	memcpy(k->buf + k->len, data, len);
 	k->len += len;
@@ -461,15 +453,9 @@ static int svg_renumbered(const struct sink *k, struct sink *out)
 		while (m < nseen && seen[m] != id)
 			m++;
 		if (m == nseen) {
-			if (nseen == capseen) {
-				size_t nc = capseen ? 2 * capseen : 16;
-				unsigned long *ns = realloc(seen, nc * sizeof *ns);
-				if (!ns) {
-					out->nomem = 1;
-					break;
-				}
-				seen = ns;
-				capseen = nc;
+			if (TS_GROW(seen, capseen, nseen + 1, 16)) {
+				out->nomem = 1;
+				break;
 			}
 			seen[nseen++] = id;
 		}

@@ -264,6 +264,10 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 					  "resolution of 1 mm", route->stops[i].name,
 					  route->stops[i + 1].name,
 					  route->stops[i + 1].at_m - route->stops[i].at_m);
+	if (!(opts->rtol > 0 && opts->rtol < TS_SIM_RTOL_MAX))
+		return ts_err_set(e, TS_ERR_INPUT,
+				  "the relative tolerance rtol %g is out of range (expected more "
+				  "than 0 and less than %g)", opts->rtol, TS_SIM_RTOL_MAX);
 	struct ts_sim *s = calloc(1, sizeof *s);
 	struct sim_setup *su = calloc(1, sizeof *su);
 	if (!s || !su) {
@@ -275,8 +279,6 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 	s->own->route = route;
 	s->own->train = train;
 	s->own->o = *opts;
-	if (!(s->own->o.rtol > 0 && s->own->o.rtol < 1e-2))
-		s->own->o.rtol = 1e-8;
 	enum ts_status st = prepare(s, train, e);
 	if (st)
 		goto fail;
@@ -415,17 +417,9 @@ static void append_rows(struct run *g, const struct ts_sim_result *loc, double t
 	struct ts_sim_result *r = g->r;
 	if (!loc->ntrace || g->failed_alloc)
 		return;
-	if (r->ntrace + loc->ntrace > g->trace_cap) {
-		size_t nc = g->trace_cap ? g->trace_cap : 1024;
-		while (nc < r->ntrace + loc->ntrace)
-			nc *= 2;
-		struct ts_trace_row *nt = realloc(r->trace, nc * sizeof *nt);
-		if (!nt) {
-			g->failed_alloc = 1;
-			return;
-		}
-		r->trace = nt;
-		g->trace_cap = nc;
+	if (TS_GROW(r->trace, g->trace_cap, r->ntrace + loc->ntrace, 1024)) {
+		g->failed_alloc = 1;
+		return;
 	}
 	for (size_t k = 0; k < loc->ntrace; k++) {
 		struct ts_trace_row *row = &r->trace[r->ntrace++];
@@ -451,7 +445,7 @@ static void merge_stats(struct ts_sim_result *r, const struct ts_sim_result *l, 
 		r->min_speed_low_at_m = l->min_speed_low_at_m;
 		r->min_speed_low_gradient_permille = l->min_speed_low_gradient_permille;
 	}
-	if (l->min_speed_short.short_N > r->min_speed_short.short_N + 1e-6)
+	if (l->min_speed_short.short_N > r->min_speed_short.short_N + EPS_SHORT_N)
 		r->min_speed_short = l->min_speed_short;
 	if (l->brake_capped_m > 0) {
 		if (!(r->brake_capped_m > 0) ||
@@ -506,7 +500,7 @@ static double in_force_length(const struct ts_sim *s, double *cmax)
 			x1 = b;
 		if (x1 > x0 && c->val[k] > *cmax)
 			*cmax = c->val[k];
-		if (x1 > x0 && c->val[k] >= vmin - 1e-9)
+		if (x1 > x0 && c->val[k] >= vmin - EPS_SPEED_MPS)
 			len += x1 - x0;
 	}
 	return len;
@@ -632,8 +626,8 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		snprintf(r->warnings[r->nwarnings++], sizeof r->warnings[0],
 			 "the minimum speed of %.1f km/h never comes into force: between the first "
 			 "and the last stop the ceiling (the speed limits under the train, and its "
-			 "maximum of %.1f km/h) is at most %.1f km/h", s->su->o.min_speed_mps * 3.6,
-			 s->su->train->max_speed_mps * 3.6, cmax * 3.6);
+			 "maximum of %.1f km/h) is at most %.1f km/h", ts_kmh(s->su->o.min_speed_mps),
+			 ts_kmh(s->su->train->max_speed_mps), ts_kmh(cmax));
 	double v0 = s->su->o.entry_speed_mps > 0 ? s->su->o.entry_speed_mps : 0;
 	int moved = v0 > 0;
 

@@ -71,19 +71,12 @@ void sim_cv_fetch(const struct ts_sim *s, double *y)
 static int curve_push(struct bcurve *c, double x, double v, double a)
 {
 	if (c->n == c->cap) {
-		size_t nc = c->cap ? 2 * c->cap : 64;
-		double *ns = realloc(c->s, nc * sizeof *ns);
-		if (ns)
-			c->s = ns;
-		double *nq = realloc(c->q, nc * sizeof *nq);
-		if (nq)
-			c->q = nq;
-		double *nd = realloc(c->dq, nc * sizeof *nd);
-		if (nd)
-			c->dq = nd;
-		if (!ns || !nq || !nd)
+		/* three arrays of one capacity: it changes once all three have grown */
+		size_t cs = c->cap, cq = c->cap, cd = c->cap;
+		if (TS_GROW(c->s, cs, c->n + 1, 64) || TS_GROW(c->q, cq, c->n + 1, 64) ||
+		    TS_GROW(c->dq, cd, c->n + 1, 64))
 			return -1;
-		c->cap = nc;
+		c->cap = cs;
 	}
 	c->s[c->n] = x;
 	c->q[c->n] = v * v;
@@ -94,8 +87,8 @@ static int curve_push(struct bcurve *c, double x, double v, double a)
 
 static double event_before(const struct ts_track *tk, double x)
 {
-	size_t k = ts_track_next_event(tk, x - 1e-9);
-	while (k > 0 && tk->events[k - 1] >= x - 1e-9)
+	size_t k = ts_track_next_event(tk, x - EPS_POS_M);
+	while (k > 0 && tk->events[k - 1] >= x - EPS_POS_M)
 		k--;
 	return k > 0 ? tk->events[k - 1] : -INFINITY;
 }
@@ -133,7 +126,7 @@ static enum ts_status trace_curve(struct ts_sim *s, struct bcurve *c, double s0,
 			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 		if (!(f.a < 0))
 			return cannot_brake(s, &f, y[Y_S], e);
-		if (y[Y_S] <= s0 + 1e-9 || y[Y_V] >= vmax)
+		if (y[Y_S] <= s0 + EPS_POS_M || y[Y_V] >= vmax)
 			break;
 		sim_lock_at(s, y[Y_S], -1); /* going backwards: the piece behind */
 		/* the piece behind an event may be a descent the brakes cannot hold:
@@ -237,14 +230,8 @@ enum ts_status sim_build_curves(struct ts_sim *s, struct ts_err *e)
 				if (!(vt * vt < sim_curve_q(s, later, xt)))
 					continue;
 			}
-			if (s->own->ncurves == cap) {
-				size_t nc = cap ? 2 * cap : 16;
-				struct bcurve *n = realloc(s->own->curves, nc * sizeof *n);
-				if (!n)
-					return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-				s->own->curves = n;
-				cap = nc;
-			}
+			if (TS_GROW(s->own->curves, cap, s->own->ncurves + 1, 16))
+				return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 			struct bcurve *bc = &s->own->curves[s->own->ncurves++];
 			memset(bc, 0, sizeof *bc);
 			bc->x_t = xt;
@@ -307,7 +294,7 @@ double sim_brake_k_at(const struct ts_sim *s, double x)
 	size_t lo = 0, hi = s->su->ntargets;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->su->target_x[mid] <= x + 1e-9)
+		if (s->su->target_x[mid] <= x + EPS_POS_M)
 			lo = mid + 1;
 		else
 			hi = mid;
@@ -323,7 +310,7 @@ const struct bcurve *sim_curve_ahead(const struct ts_sim *s, double x)
 	size_t lo = 0, hi = s->su->ncurves;
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
-		if (s->su->curves[mid].x_t <= x + 1e-9)
+		if (s->su->curves[mid].x_t <= x + EPS_POS_M)
 			lo = mid + 1;
 		else
 			hi = mid;

@@ -145,15 +145,9 @@ void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 
 	if (!s->su->o.record || u->failed_alloc)
 		return;
-	if (r->ntrace == u->trace_cap) {
-		size_t nc = u->trace_cap ? 2 * u->trace_cap : 1024;
-		struct ts_trace_row *nt = realloc(r->trace, nc * sizeof *nt);
-		if (!nt) {
-			u->failed_alloc = 1;
-			return;
-		}
-		r->trace = nt;
-		u->trace_cap = nc;
+	if (TS_GROW(r->trace, u->trace_cap, r->ntrace + 1, 1024)) {
+		u->failed_alloc = 1;
+		return;
 	}
 	struct fstate f;
 	sim_forces(s, reg, u->y[Y_S], v, &f);
@@ -228,7 +222,7 @@ static double note_short(struct run *u)
 	struct ts_sim_result *r = u->r;
 	/* the first place of the largest shortfall: a tie (the whole train on
 	 * one gradient) keeps the earlier place */
-	if (d > r->min_speed_short.short_N + 1e-6) {
+	if (d > r->min_speed_short.short_N + EPS_SHORT_N) {
 		r->min_speed_short.short_N = d;
 		r->min_speed_short.at_m = u->y[Y_S];
 		r->min_speed_short.gradient_permille = m.w_grad;
@@ -313,14 +307,14 @@ static enum ts_status decide(struct run *u, const char *stop, int hint, struct t
 	enum ts_regime before = s->reg;
 	enum ts_status st = choose(u, stop, hint, braking, e);
 	double vmin = s->su->o.min_speed_mps;
-	s->mforce = vmin > 0 && s->reg == TS_REG_ACCEL && s->ceiling_mps >= vmin - 1e-9;
+	s->mforce = vmin > 0 && s->reg == TS_REG_ACCEL && s->ceiling_mps >= vmin - EPS_SPEED_MPS;
 	if (s->reg == TS_REG_BRAKE) {
 		/* losing speed under full effort until braking: a lowest point
 		 * (holding a ceiling is not) */
 		if (before == TS_REG_ACCEL)
 			note_low(u);
 		s->armed = 0;
-	} else if (vmin > 0 && s->ceiling_mps < vmin - 1e-9) {
+	} else if (vmin > 0 && s->ceiling_mps < vmin - EPS_SPEED_MPS) {
 		s->armed = 0; /* the rule is out of force under a lower ceiling */
 	} else if (vmin > 0 && u->y[Y_V] >= vmin) {
 		s->armed = 1;
@@ -333,14 +327,14 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 {
 	struct ts_sim *s = u->s;
 	double x = u->y[Y_S], v = u->y[Y_V];
-	size_t k = ts_track_next_event(&s->su->tk, x + 1e-9);
+	size_t k = ts_track_next_event(&s->su->tk, x + EPS_POS_M);
 	s->next_x = k < s->su->tk.nevents && s->su->tk.events[k] < s->seg_end ? s->su->tk.events[k]
 									      : s->seg_end;
 	if (s->adv_end > x + 1e-9 && s->adv_end < s->next_x)
 		s->next_x = s->adv_end;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
-		s->reg = x >= s->coast_x - 1e-9 ? TS_REG_COAST : TS_REG_ACCEL;
+		s->reg = x >= s->coast_x - EPS_POS_M ? TS_REG_COAST : TS_REG_ACCEL;
 		return TS_OK;
 	}
 	if (hint == TS_REG_BRAKE || braking ||
@@ -355,12 +349,12 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 	}
 	struct fstate f;
 	char where[32];
-	int coasting = x >= s->coast_x - 1e-9;
-	if (s->coast_x > x + 1e-9 && s->coast_x < s->next_x)
+	int coasting = x >= s->coast_x - EPS_POS_M;
+	if (s->coast_x > x + EPS_POS_M && s->coast_x < s->next_x)
 		s->next_x = s->coast_x;
 	if (coasting) {
 		/* no traction: hold a limit downhill with the brakes, else coast */
-		if (v >= s->ceiling_mps - 1e-9 && hint != TS_REG_ACCEL &&
+		if (v >= s->ceiling_mps - EPS_SPEED_MPS && hint != TS_REG_ACCEL &&
 		    sim_resistance(s, x, s->ceiling_mps, &f) <= 0) {
 			u->y[Y_V] = s->ceiling_mps;
 			s->reg = TS_REG_HOLD;
@@ -369,7 +363,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 		}
 		return TS_OK;
 	}
-	if (v >= s->ceiling_mps - 1e-9) {
+	if (v >= s->ceiling_mps - EPS_SPEED_MPS) {
 		u->y[Y_V] = v = s->ceiling_mps;
 		double W = sim_resistance(s, x, v, &f);
 		s->reg = sim_available(s, v) >= W ? TS_REG_HOLD : TS_REG_ACCEL;
@@ -384,7 +378,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 						s->su->brake_force_N);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train cannot hold %.1f km/h at %s on %.1f permille: %s",
-						  v * 3.6, where, f.w_grad, needs);
+						  ts_kmh(v), where, f.w_grad, needs);
 			}
 		}
 		return TS_OK;
@@ -427,7 +421,7 @@ static void kink_piece(struct ts_sim *s, double x, double v)
 		j++;
 	/* k[j - 1] <= v < k[j] */
 	double lo = j ? k[j - 1] : -INFINITY, hi = j < n ? k[j] : INFINITY;
-	const double eps = 1e-9 * (1 + v);
+	const double eps = EPS_SPEED_MPS * (1 + v);
 	if (j && v - lo < eps) {
 		struct fstate f;
 		sim_forces(s, TS_REG_ACCEL, x, v, &f);
@@ -517,7 +511,7 @@ static enum phase_end hold_phase(struct run *u)
 	}
 	struct fstate f;
 	int point = s->su->tk.train_length_m <= 0;
-	double F = x0 >= s->coast_x - 1e-9 ? 0 : sim_available(s, v);
+	double F = x0 >= s->coast_x - EPS_POS_M ? 0 : sim_available(s, v);
 	double W0 = sim_resistance(s, x0, v, &f);
 	double W1 = point ? W0 : sim_resistance(s, x1, v, &f);
 	if (W1 > F && W1 > W0) {
@@ -626,8 +620,6 @@ static int brake_signs(void *ctx, double t, double *g)
  * (brake_signs, sign_cuts). */
 static void brake_work(struct ts_sim *s, double x0, double v0, double tau, double *dy)
 {
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double b = s->su->decel_mps2;
 	double cut[2 + SIGNS_MAX * BRAKE_SCAN];
 	struct brake_curve bc = {s, x0, v0};
@@ -638,12 +630,12 @@ static void brake_work(struct ts_sim *s, double x0, double v0, double tau, doubl
 		if (h <= 0)
 			continue;
 		for (int q = 0; q < 3; q++) {
-			double t = cut[k] + h / 2 * (1 + gx[q]);
+			double t = cut[k] + h / 2 * (1 + ts_gl3_x[q]);
 			double v = v0 - b * t, x = x0 + v0 * t - b * t * t / 2;
 			struct fstate f;
 			double W = sim_resistance(s, x, v, &f);
 			double need = s->su->meff_kg * b - W;
-			double wq = gw[q] * h / 2 * v;
+			double wq = ts_gl3_w[q] * h / 2 * v;
 			double Fb = need > 0 ? need : 0;
 			trac += (need < 0 ? -need : 0) * wq;
 			brake += Fb * wq;
@@ -762,8 +754,6 @@ static int quad_step_signs(void *ctx, double r, double *g)
 
 static void quadrature(struct ts_sim *s, double a, double b, const double *y0, double *y)
 {
-	static const double gx[3] = {-0.7745966692414834, 0, 0.7745966692414834};
-	static const double gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 	double H = b - a;
 	struct fstate f;
 	double v0 = y0[Y_V] > 0 ? y0[Y_V] : 0, v1 = y[Y_V] > 0 ? y[Y_V] : 0;
@@ -794,9 +784,9 @@ static void quadrature(struct ts_sim *s, double a, double b, const double *y0, d
 			continue;
 		for (int k = 0; k < 3; k++) {
 			double x, v;
-			hermite_at(&c, r0 + hr * (1 + gx[k]) / 2, &x, &v);
+			hermite_at(&c, r0 + hr * (1 + ts_gl3_x[k]) / 2, &x, &v);
 			sim_forces(s, s->reg, x, v, &f);
-			double w = gw[k] * H * hr / 2 * v;
+			double w = ts_gl3_w[k] * H * hr / 2 * v;
 			y[Y_TRAC] += w * f.F;
 			y[Y_BRAKE] += w * f.Fb;
 			y[Y_ELEC] += w * sim_electric_brake(s, f.Fb, v);
@@ -837,7 +827,7 @@ static enum ts_status creep_stall(struct run *u, double t_run0, struct ts_err *e
 	ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 	return ts_err_set(e, TS_ERR_PHYSICS,
 			  "train stalls at %s on %.1f permille: at %.2f km/h, which it cannot pass, "
-			  "it %s", sf.where, sf.w_grad, STALL_SPEED_MPS * 3.6, needs);
+			  "it %s", sf.where, sf.w_grad, ts_kmh(STALL_SPEED_MPS), needs);
 }
 
 /* Below the minimum speed where the rule is in force, and unable to pass
@@ -861,14 +851,14 @@ static enum ts_status check_short(struct run *u, int crossing, double t_run0, st
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "train cannot reach the minimum speed of %.1f km/h beyond %s (%.1f "
 				  "permille there): from there on the resistance at %.1f km/h exceeds "
-				  "its effort at %.1f km/h, %.1f kN (it runs at %.1f km/h)", vmin * 3.6,
-				  sf.where, sf.w_grad, m.u * 3.6, m.u * 3.6, sf.F / 1000, v * 3.6);
+				  "its effort at %.1f km/h, %.1f kN (it runs at %.1f km/h)", ts_kmh(vmin),
+				  sf.where, sf.w_grad, ts_kmh(m.u), ts_kmh(m.u), sf.F / 1000, ts_kmh(v));
 	char needs[200];
 	ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 	return ts_err_set(e, TS_ERR_PHYSICS,
 			  "train cannot reach the minimum speed of %.1f km/h at %s on %.1f permille: "
-			  "at %.1f km/h it %s (it runs at %.1f km/h there)", vmin * 3.6, sf.where,
-			  sf.w_grad, m.u * 3.6, needs, v * 3.6);
+			  "at %.1f km/h it %s (it runs at %.1f km/h there)", ts_kmh(vmin), sf.where,
+			  sf.w_grad, ts_kmh(m.u), needs, ts_kmh(v));
 }
 
 /* The section loop's state across CVODE's returns. */
@@ -923,9 +913,9 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 		sim_km(where, sizeof where, u->y[Y_S]);
 		return ts_err_set(e, TS_ERR_PHYSICS,
 				  "train makes no progress at %s (%.3f km/h after %.0f s)",
-				  where, u->y[Y_V] * 3.6, u->t - t0);
+				  where, ts_kmh(u->y[Y_V]), u->t - t0);
 	}
-	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + 1e-9 * (1 + fabs(s->next_x))) {
+	if (stop != TS_ODE_AT_ROOT && u->y[Y_S] > s->next_x + EPS_POS_M * (1 + fabs(s->next_x))) {
 		/* the event root missed (a root function too small for
 		 * CVODE's sign test): the course would leave its section */
 		char where[32], at[32];
@@ -965,7 +955,7 @@ static enum ts_status cvode_return(struct run *u, size_t i, double t0, double t_
 			ts_force_phrase(needs, sizeof needs, "needs", "", "has", sf.W, sf.F);
 			return ts_err_set(e, TS_ERR_PHYSICS,
 					  "train falls below the minimum speed of %.1f km/h at "
-					  "%s on %.1f permille: %s", s->su->o.min_speed_mps * 3.6,
+					  "%s on %.1f permille: %s", ts_kmh(s->su->o.min_speed_mps),
 					  sf.where, sf.w_grad, needs);
 		}
 		/* below V (a fall through it, or F(V) falling short of
@@ -1054,7 +1044,7 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 				sim_km(where, sizeof where, u->y[Y_S]);
 				return ts_err_set(e, TS_ERR_PHYSICS,
 						  "train makes no progress at %s (%.3f km/h after %.0f s)",
-						  where, u->y[Y_V] * 3.6, u->t - t0);
+						  where, ts_kmh(u->y[Y_V]), u->t - t0);
 			}
 			if (pe == END_CURVE)
 				hint = TS_REG_BRAKE;
