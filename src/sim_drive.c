@@ -253,9 +253,9 @@ static void note_failure(struct run *u, int *flag, double x, double grad, double
 static void advise(struct ts_sim *s, double x, double v)
 {
 	const struct ts_drive *d = s->drive;
-	while (s->adv_k < d->nadvice && d->advice[s->adv_k].to_m <= x + 1e-9)
+	while (s->adv_k < d->nadvice && d->advice[s->adv_k].to_m <= x + EPS_POS_M)
 		s->adv_k++;
-	const struct ts_advice *a = s->adv_k < d->nadvice && d->advice[s->adv_k].from_m <= x + 1e-9
+	const struct ts_advice *a = s->adv_k < d->nadvice && d->advice[s->adv_k].from_m <= x + EPS_POS_M
 					    ? &d->advice[s->adv_k] : NULL;
 	s->coast_x = INFINITY;
 	s->adv_end = a ? a->to_m : s->adv_k < d->nadvice ? d->advice[s->adv_k].from_m : INFINITY;
@@ -330,7 +330,7 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 	size_t k = ts_track_next_event(&s->su->tk, x + EPS_POS_M);
 	s->next_x = k < s->su->tk.nevents && s->su->tk.events[k] < s->seg_end ? s->su->tk.events[k]
 									      : s->seg_end;
-	if (s->adv_end > x + 1e-9 && s->adv_end < s->next_x)
+	if (s->adv_end > x + EPS_POS_M && s->adv_end < s->next_x)
 		s->next_x = s->adv_end;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
