@@ -238,4 +238,91 @@ struct ts_sim_figures {
 };
 void ts_sim_figures(const struct ts_sim *s, struct ts_sim_figures *f);
 
+/* --- eco driving by dynamic programming (opt_dp.c) --- */
+
+/** Grid of the dynamic programme (init with TS_ECO_DP_OPTS_INIT); 0 for
+ * the automatic choice of each (opt_dp.c's header states the rules). */
+struct ts_eco_dp_opts {
+	double dx_m;            /* distance step (m) */
+	double dv_mps;          /* speed step (m/s) */
+	size_t max_transitions; /* budget that coarsens dx on long sections */
+};
+#define TS_ECO_DP_OPTS_INIT {0, 0, 0}
+
+/** What the drive does over one distance step of the path. */
+enum ts_eco_dp_control {
+	TS_DP_POWER,  /* full effort */
+	TS_DP_HOLD,   /* the speed held: effort or brakes as the line needs */
+	TS_DP_COAST,  /* no effort, no brakes */
+	TS_DP_EBRAKE, /* the electric brake at its limit (within service braking) */
+	TS_DP_SBRAKE, /* service braking (its electric share regenerates) */
+	TS_DP_ARRIVE  /* the last step: the effort or braking that stops the train at the stop */
+};
+
+/** An eco drive of one section found by the dynamic programme:
+ * caller-owned, filled by ts_eco_dp_run / ts_eco_dp_search (which release
+ * what it held first; zero it before the first use), freed by
+ * ts_eco_dp_release.  Times in s, energies in J, positions in m along the
+ * route, speeds in m/s. */
+struct ts_eco_dp {
+	double lambda_J_per_s;  /* the multiplier on running time */
+	double time_s;          /* the path's own running time */
+	double energy_J;        /* its input energy: wheel / efficiency + aux - regen */
+	double energy_wheel_J, energy_regen_J, energy_aux_J; /* its parts (regen returned) */
+	double target_s;        /* the running time searched for (ts_eco_dp_search; else 0) */
+	int met;                /* ts_eco_dp_search: time_s <= target_s */
+	int passes;             /* backward passes this answer took */
+	int snaps;              /* times the forward pass fell back to a grid speed below
+				   the one it had (should be 0 or a few) */
+	size_t nadvice;
+	struct ts_advice *advice; /* [nadvice], covering the section in order (owned) */
+	size_t npath;           /* nodes: steps + 1 */
+	double *path_x_m, *path_v_mps, *path_t_s; /* [npath] (owned) */
+	double *path_e_J;       /* [npath]: input energy from the start (owned) */
+	unsigned char *path_control; /* [npath - 1]: enum ts_eco_dp_control of each step */
+	/* the grid */
+	double dx_m, dv_mps;    /* nominal distance step, speed step */
+	size_t nsteps, nspeeds, ntransitions, bytes; /* bytes: the grid handle's memory */
+};
+void ts_eco_dp_release(struct ts_eco_dp *d);
+
+/** The grid of one section with its transitions precomputed, for passes at
+ * several multipliers (opaque; not for two threads at once). */
+struct ts_eco_dp_grid;
+/**
+ * The grid of section @i (stop i at rest to stop i + 1 at rest) of
+ * @route for the train of @sim, under @o (NULL: automatic).  Reads the
+ * model from @sim (ts_sim_point and friends) once; the grid keeps no
+ * pointer to @sim or @route.  TS_ERR_INPUT for a bad section or grid,
+ * TS_ERR_NOMEM; *@out NULL on failure.  Free with ts_eco_dp_free.
+ */
+enum ts_status ts_eco_dp_new(struct ts_sim *sim, const struct ts_route *route, size_t i,
+			     const struct ts_eco_dp_opts *o, struct ts_eco_dp_grid **out,
+			     struct ts_err *e);
+void ts_eco_dp_free(struct ts_eco_dp_grid *g);
+/**
+ * The drive of least J + @lambda_J_per_s T (J input energy, T running
+ * time) on grid @g into @out (released first): one backward pass and the
+ * forward pass with the advice.  TS_ERR_PHYSICS when the grid holds no
+ * drive (the train cannot start or stalls); TS_ERR_NOMEM.
+ */
+enum ts_status ts_eco_dp_run(struct ts_eco_dp_grid *g, double lambda_J_per_s,
+			     struct ts_eco_dp *out, struct ts_err *e);
+/**
+ * The drive of least input energy on grid @g that takes at most
+ * @target_s: the multiplier searched (bisection and secant steps in log
+ * lambda) for the largest running time within @target_s.  Where even the
+ * fastest drive on the grid is late, that drive with met 0 (TS_OK).
+ */
+enum ts_status ts_eco_dp_search(struct ts_eco_dp_grid *g, double target_s,
+				struct ts_eco_dp *out, struct ts_err *e);
+/** ts_eco_dp_new, ts_eco_dp_search and ts_eco_dp_free in one call. */
+enum ts_status ts_eco_dp_solve(struct ts_sim *sim, const struct ts_route *route, size_t i,
+			       double target_s, const struct ts_eco_dp_opts *o,
+			       struct ts_eco_dp *out, struct ts_err *e);
+/** The same for one multiplier (ts_eco_dp_run). */
+enum ts_status ts_eco_dp_at(struct ts_sim *sim, const struct ts_route *route, size_t i,
+			    double lambda_J_per_s, const struct ts_eco_dp_opts *o,
+			    struct ts_eco_dp *out, struct ts_err *e);
+
 #endif
