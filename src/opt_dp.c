@@ -134,6 +134,7 @@
 #define SEARCH_TOL_U 1e-3     /* ln lambda */
 #define BRACKET 4.0
 #define START_SUB 16
+#define REACH_MAX 16           /* grid speeds tried within one power or coast step */
 #define ADVICE_MIN_STEPS 3.0
 
 struct dp_step {
@@ -237,6 +238,7 @@ static void forces(const struct ts_eco_dp_grid *g, const struct dp_step *s, int 
 /* One step's outcome; @ctl what the path shows for it. */
 struct mv {
 	double v1, dt, wheel_J, elec_J, F, Fb;
+	double E1;             /* power, coast: E at the step's end without a hold */
 	int ctl;
 };
 
@@ -368,6 +370,31 @@ static int start(const struct ts_eco_dp_grid *g, size_t k, struct mv *m)
 	return 1;
 }
 
+/* Power or coast (@c) over step @s from @v0 until speed @w, E1 the energy
+ * the whole step under @c would end with (E linear in x between): over d =
+ * dx (E_w - E0) / (E1 - E0), then @w held for the rest. */
+static int reach(const struct ts_eco_dp_grid *g, const struct dp_step *s, int c, double v0,
+		 double E1, double w, struct mv *m)
+{
+	double dx = s->dx, E0 = v0 * v0 / 2, Ew = w * w / 2, F, Fb, Fe;
+	struct frc r;
+	if (E1 == E0)
+		return 0;
+	double d = dx * (Ew - E0) / (E1 - E0);
+	if (!(d >= 0 && d <= dx) || !(w > 0) || !hold_forces(g, s, w, &F, &Fb, &Fe))
+		return 0;
+	forces(g, s, c, sqrt(E0 + Ew), &r);
+	m->ctl = c;
+	m->F = r.F;
+	m->Fb = r.Fb;
+	m->E1 = E1;
+	m->v1 = w;
+	m->dt = 2 * d / (v0 + w) + (dx - d) / w;
+	m->wheel_J = r.F * d + F * (dx - d);
+	m->elec_J = r.Fe * d + Fe * (dx - d);
+	return 1;
+}
+
 /* Control @c over step @k from @v0 (the arrival on the last step, whatever
  * @c); 0 where it is infeasible.  Power and coast that would pass the next
  * node's ceiling u1 reach it within the step and hold it from there. */
@@ -401,18 +428,9 @@ static int move(const struct ts_eco_dp_grid *g, size_t k, int c, double v0, stru
 	m->ctl = c;
 	m->F = r.F;
 	m->Fb = r.Fb;
-	if (E1 > u1 * u1 / 2 && (c == TS_DP_POWER || c == TS_DP_COAST) && v0 < u1) {
-		/* to the ceiling over d (E linear in x), then hold it */
-		double Eu = u1 * u1 / 2, d = dx * (Eu - E0) / (E1 - E0), F, Fb, Fe;
-		if (!hold_forces(g, s, u1, &F, &Fb, &Fe))
-			return 0;
-		forces(g, s, c, sqrt(E0 + Eu), &r);
-		m->v1 = u1;
-		m->dt = 2 * d / (v0 + u1) + (dx - d) / u1;
-		m->wheel_J = r.F * d + F * (dx - d);
-		m->elec_J = r.Fe * d + Fe * (dx - d);
-		return 1;
-	}
+	m->E1 = E1;
+	if (E1 > u1 * u1 / 2 && (c == TS_DP_POWER || c == TS_DP_COAST) && v0 < u1)
+		return reach(g, s, c, v0, E1, u1, m);
 	m->v1 = sqrt(2 * E1);
 	m->dt = 2 * dx / (v0 + m->v1);
 	m->wheel_J = r.F * dx;
@@ -903,6 +921,19 @@ static double value_at(const struct ts_eco_dp_grid *g, size_t k, double v)
 
 /* The best control at the actual speed @v over step @k: its move in *@m,
  * -1 when none is feasible. */
+/* The cost-to-go of move @t from step @k: INFINITY where it lands outside
+ * the feasible set. */
+static double score(const struct ts_eco_dp_grid *g, size_t k, double Ld, const struct mv *t)
+{
+	double jn = k + 1 == g->n ? 0 : value_at(g, k + 1, t->v1);
+	return jn == INFINITY ? INFINITY : move_energy(g, t) + Ld * t->dt + jn;
+}
+
+/* The best control at the actual speed @v over step @k: its move in *@m,
+ * -1 when none is feasible.  Besides the grid's controls, power and coast
+ * to each grid speed they pass within the step, then hold it: so the path
+ * can end a power or a coast at the speed the grid holds, not only at a
+ * node. */
 static int best_control(const struct ts_eco_dp_grid *g, size_t k, double v, double Ld,
 			struct mv *m)
 {
@@ -913,14 +944,30 @@ static int best_control(const struct ts_eco_dp_grid *g, size_t k, double v, doub
 		struct mv t;
 		if (!move(g, k, c, v, &t))
 			continue;
-		double jn = k + 1 == g->n ? 0 : value_at(g, k + 1, t.v1);
-		if (jn == INFINITY)
-			continue;
-		double val = move_energy(g, &t) + Ld * t.dt + jn;
+		double val = score(g, k, Ld, &t);
 		if (val < bv) {
 			bv = val;
 			best = c;
 			*m = t;
+		}
+		if ((c != TS_DP_POWER && c != TS_DP_COAST) || v == 0)
+			continue;
+		/* the grid speeds strictly between v and the end, at most REACH_MAX */
+		double end = sqrt(2 * t.E1);
+		double lo = fmin(v, end), hi = fmin(fmax(v, end), g->u[k + 1]);
+		double j0 = floor(lo / g->dv) + 1, j1 = ceil(hi / g->dv) - 1;
+		if (j1 - j0 >= REACH_MAX)
+			j0 = end > v ? j1 - REACH_MAX + 1 : j0, j1 = end > v ? j1 : j0 + REACH_MAX - 1;
+		for (double j = j0; j <= j1; j++) {
+			struct mv q;
+			if (!reach(g, &g->st[k], c, v, t.E1, j * g->dv, &q))
+				continue;
+			val = score(g, k, Ld, &q);
+			if (val < bv) {
+				bv = val;
+				best = c;
+				*m = q;
+			}
 		}
 	}
 	return best;
