@@ -242,8 +242,8 @@ struct mv {
 	int ctl;
 };
 
-/* Holding @v over @d on step @s: traction *F or braking *Fb, its
- * electric share *Fe; 0 where the effort or the braking force cannot. */
+/* Holding @v on step @s: traction *F or braking *Fb, its electric share
+ * *Fe; 0 where the effort or the braking force cannot. */
 static int hold_forces(const struct ts_eco_dp_grid *g, const struct dp_step *s, double v,
 		       double *F, double *Fb, double *Fe)
 {
@@ -919,8 +919,6 @@ static double value_at(const struct ts_eco_dp_grid *g, size_t k, double v)
 	return J[j] + w * (J[j + 1] - J[j]);
 }
 
-/* The best control at the actual speed @v over step @k: its move in *@m,
- * -1 when none is feasible. */
 /* The cost-to-go of move @t from step @k: INFINITY where it lands outside
  * the feasible set. */
 static double score(const struct ts_eco_dp_grid *g, size_t k, double Ld, const struct mv *t)
@@ -956,8 +954,12 @@ static int best_control(const struct ts_eco_dp_grid *g, size_t k, double v, doub
 		double end = sqrt(2 * t.E1);
 		double lo = fmin(v, end), hi = fmin(fmax(v, end), g->u[k + 1]);
 		double j0 = floor(lo / g->dv) + 1, j1 = ceil(hi / g->dv) - 1;
-		if (j1 - j0 >= REACH_MAX)
-			j0 = end > v ? j1 - REACH_MAX + 1 : j0, j1 = end > v ? j1 : j0 + REACH_MAX - 1;
+		if (j1 - j0 >= REACH_MAX) { /* those nearest the end */
+			if (end > v)
+				j0 = j1 - REACH_MAX + 1;
+			else
+				j1 = j0 + REACH_MAX - 1;
+		}
 		for (double j = j0; j <= j1; j++) {
 			struct mv q;
 			if (!reach(g, &g->st[k], c, v, t.E1, j * g->dv, &q))
