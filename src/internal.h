@@ -275,7 +275,9 @@ struct ts_eco_dp {
 	int snaps;              /* times the forward pass fell back to a grid speed below
 				   the one it had (should be 0 or a few) */
 	size_t nadvice;
-	struct ts_advice *advice; /* [nadvice], covering the section in order (owned) */
+	struct ts_advice *advice; /* [nadvice], covering the section in order (owned);
+				     a brake stretch may be service braking into a lower
+				     limit or the stop, which the simulator does itself */
 	size_t npath;           /* nodes: steps + 1 */
 	double *path_x_m, *path_v_mps, *path_t_s; /* [npath] (owned) */
 	double *path_e_J;       /* [npath]: input energy from the start (owned) */
@@ -303,8 +305,9 @@ void ts_eco_dp_free(struct ts_eco_dp_grid *g);
 /**
  * The drive of least J + @lambda_J_per_s T (J input energy, T running
  * time) on grid @g into @out (released first): one backward pass and the
- * forward pass with the advice.  TS_ERR_PHYSICS when the grid holds no
- * drive (the train cannot start or stalls); TS_ERR_NOMEM.
+ * forward pass with the advice.  TS_ERR_INPUT for a multiplier < 0;
+ * TS_ERR_PHYSICS when the grid holds no drive (the train cannot start or
+ * stalls); TS_ERR_NOMEM.  On failure @out is released.
  */
 enum ts_status ts_eco_dp_run(struct ts_eco_dp_grid *g, double lambda_J_per_s,
 			     struct ts_eco_dp *out, struct ts_err *e);
@@ -313,6 +316,7 @@ enum ts_status ts_eco_dp_run(struct ts_eco_dp_grid *g, double lambda_J_per_s,
  * @target_s: the multiplier searched (bisection and secant steps in log
  * lambda) for the largest running time within @target_s.  Where even the
  * fastest drive on the grid is late, that drive with met 0 (TS_OK).
+ * TS_ERR_INPUT for a running time not > 0; else as ts_eco_dp_run.
  */
 enum ts_status ts_eco_dp_search(struct ts_eco_dp_grid *g, double target_s,
 				struct ts_eco_dp *out, struct ts_err *e);
