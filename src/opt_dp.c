@@ -111,7 +111,10 @@
  *   3. else into the neighbour whose speed moves the same way (rising,
  *      falling; a hold counts as neither), else the longer neighbour.
  * A merged hold keeps its speed; a merged power, coast or brake takes the
- * speed at its new end. */
+ * speed at its new end.  Before that, chattering (unchatter: two or more
+ * power and coast stretches in a row, each shorter than 3 dx, all within
+ * 4 dv of speed) is the grid's hold of a speed it cannot hold exactly, and
+ * becomes one hold at the middle of its speeds. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -1313,6 +1316,38 @@ static void smooth(struct stretch *s, size_t *n, double min_len, double tol)
 	}
 }
 
+/* Chattering: the grid's way of holding a speed it cannot hold exactly (a
+ * climb or a descent the hold control misses between grid speeds) is a
+ * run of short power and coast stretches, each shorter than @min_len, whose
+ * speeds all stay within @band.  Each such run of two or more becomes one
+ * hold at the middle of its speeds. */
+static void unchatter(struct stretch *s, size_t *n, double min_len, double band)
+{
+	size_t out = 0;
+	for (size_t i = 0; i < *n;) {
+		size_t j = i;
+		double lo = INFINITY, hi = -INFINITY;
+		while (j < *n && (s[j].action == TS_ACT_POWER || s[j].action == TS_ACT_COAST) &&
+		       s[j].to - s[j].from < min_len) {
+			double l = fmin(lo, fmin(s[j].v0, s[j].v1)), h = fmax(hi, fmax(s[j].v0, s[j].v1));
+			if (h - l > band)
+				break;
+			lo = l;
+			hi = h;
+			j++;
+		}
+		if (j - i >= 2) {
+			struct stretch m = {s[i].from, s[j - 1].to, TS_ACT_HOLD, s[i].v0, s[j - 1].v1,
+					    (lo + hi) / 2};
+			s[out++] = m;
+			i = j;
+		} else {
+			s[out++] = s[i++];
+		}
+	}
+	*n = out;
+}
+
 static enum ts_status build_advice(const struct ts_eco_dp_grid *g, struct ts_eco_dp *d,
 				   struct ts_err *e)
 {
@@ -1334,6 +1369,7 @@ static enum ts_status build_advice(const struct ts_eco_dp_grid *g, struct ts_eco
 		s[ns++] = (struct stretch){d->path_x_m[k], d->path_x_m[k + 1], a, v0, v1,
 					   a == TS_ACT_HOLD ? v0 : v1};
 	}
+	unchatter(s, &ns, ADVICE_MIN_STEPS * g->dx, 4 * g->dv);
 	smooth(s, &ns, ADVICE_MIN_STEPS * g->dx, 2 * g->dv);
 	d->advice = malloc(ns * sizeof *d->advice);
 	if (!d->advice) {
@@ -1344,6 +1380,13 @@ static enum ts_status build_advice(const struct ts_eco_dp_grid *g, struct ts_eco
 		d->advice[k] = (struct ts_advice){s[k].from, s[k].to, (enum ts_action)s[k].action,
 						  s[k].speed};
 	d->nadvice = ns;
+	/* braking into the stop: the electric brake down to the speed where
+	 * the programme's last step (the arrival) begins, not to rest, so that
+	 * a train that follows it a little early coasts the last metres into
+	 * the stop's own braking curve instead of stopping short */
+	struct ts_advice *last = &d->advice[ns - 1];
+	if (last->action == TS_ACT_BRAKE && last->speed_mps == 0 && d->npath >= 2)
+		last->speed_mps = d->path_v_mps[d->npath - 2];
 	free(s);
 	return TS_OK;
 }

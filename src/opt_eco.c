@@ -1,13 +1,25 @@
-/* opt_eco.c - energy-efficient driving of one section with slack: two
- * heuristics, then COBYLA from the better of them, each drive a simulation.
+/* opt_eco.c - energy-efficient driving of one section with slack: the
+ * optimal drive of the model (opt_dp.c) replayed as driver advice, beside
+ * two reported baselines, each drive a simulation.
  *
- * A drive of the section [s0, s1] is the optimal-control structure: full
- * effort, cruise at v_c under the ceiling, coast from s_c, brake.  Its
- * running time T and input energy E come from the simulator
- * (ts_sim_run_section); without slack (T_sched <= T_min + 0.5 s) the
- * section is driven in minimum time.  Otherwise, with v_hi the section's
- * highest speed (the train's and the limits') and v_lo = 0.2 v_hi:
+ * The section [s0, s1] is driven from rest to rest; its running time T and
+ * input energy E (traction work / eta + P_aux T - eta_regen W_elec) come
+ * from the simulator (ts_sim_run_section); without slack (T_sched <= T_min
+ * + 0.5 s) it is driven in minimum time.  Otherwise, with v_hi the
+ * section's highest speed (the train's and the limits') and v_lo = 0.2 v_hi:
  *
+ *   optimal  minimise E subject to T <= T_sched: the optimal control is
+ *            full effort, holding a speed, coasting and braking (partial,
+ *            with the electric brake, where its limit makes it pay), found
+ *            by dynamic programming over distance and speed with a
+ *            multiplier on time (opt_dp.c).  Its advice (stretches of
+ *            power, hold, coast, brake) is driven by the simulator, and the
+ *            one continuous knob left, the last point where traction ends
+ *            (or, without one, the speeds held, scaled), is bisected until
+ *            the simulated drive arrives within ECO_WINDOW_S before the
+ *            schedule; the programme is aimed again (at most three times)
+ *            where no knob setting is on time.  A drive with no cost of time
+ *            left (multiplier 0) arrives early, as the optimum does.
  *   linear   every speed ceiling scaled by k: the smallest k in [0.05, 1]
  *            with T <= T_sched (bisection)
  *   mareco   cruise at v_c, coast to v_c/2 and brake at b to the stop:
@@ -15,24 +27,18 @@
  *            level-track coasting distance
  *              x_coast(v -> u) = int_u^v m_eff w dw / W(w)
  *            (3-point Gauss-Legendre on 8 pieces); the lowest v_c in
- *            [v_lo, v_hi] with T <= T_sched (bisection)
- *   COBYLA   over p in [0, 1]^2, v_c = v_lo + p_0 (v_hi - v_lo),
- *            s_c = s0 + p_1 (s1 - s0):
- *              minimise E(p) / E_min
- *              subject to (T(p) - (T_sched - 0.01 s)) / T_sched <= 0
- *            from the better heuristic; a drive the simulator cannot run
- *            scores 1 on both.  An answer late by a hair is mended by
- *            bisecting the cruise speed up.
+ *            [v_lo, v_hi] with T <= T_sched (bisection); its coasting is
+ *            capped at v_c (the heuristic's own rule)
  *
- * The answer is the drive of least energy on time among the three, where
- * it takes less than the minimum-time drive, which it is otherwise. */
+ * A baseline with no drive on time is NAN with the reason.  The answer is
+ * the drive of least energy on time among the three, where it takes less
+ * than the minimum-time drive, which it is otherwise. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
-#include "opt_cobyla.h"
 #include "trainsim/opt.h"
 
 struct eco {
@@ -42,13 +48,7 @@ struct eco {
 	double v_lo, v_hi, s0, s1;
 	int evals;
 	struct ts_err *e;
-	enum ts_status st;
-	/* the last evaluation */
-	int have;
-	double p[2], T, E;
-	int ok;
 	char why[sizeof ((struct ts_err *)0)->msg]; /* why the last failed run failed */
-	struct ts_advice adv[2]; /* the advice of the last drive_from */
 };
 
 static enum ts_status drive_once(struct eco *q, const struct ts_drive *d, double *T, double *E,
@@ -84,64 +84,6 @@ static double coast_distance(const struct ts_train *t, double g, double v, doubl
 		}
 	}
 	return sum;
-}
-
-/* The drive of @p as advice: power up to v_c and hold it until s_c, then
- * coast (the speed free to rise to the ceiling downhill) and brake. */
-static void drive_from(struct eco *q, const double *p, struct ts_drive *d)
-{
-	*d = (struct ts_drive)TS_DRIVE_INIT;
-	double vc = q->v_lo + p[0] * (q->v_hi - q->v_lo), sc = q->s0 + p[1] * (q->s1 - q->s0);
-	q->adv[0] = (struct ts_advice){q->s0, sc, TS_ACT_POWER, vc};
-	q->adv[1] = (struct ts_advice){sc, q->s1, TS_ACT_COAST, 0};
-	d->nadvice = 0;
-	if (sc > q->s0)
-		q->adv[d->nadvice++] = q->adv[0];
-	if (sc < q->s1)
-		q->adv[d->nadvice++] = q->adv[1];
-	d->advice = q->adv;
-	d->cruise_mps = vc;
-	d->coast_from_m = sc;
-}
-
-static int eco_eval(struct eco *q, const double *p)
-{
-	if (q->have && p[0] == q->p[0] && p[1] == q->p[1])
-		return 0;
-	struct ts_drive d;
-	drive_from(q, p, &d);
-	enum ts_status st = drive_once(q, &d, &q->T, &q->E, &q->ok);
-	if (st) {
-		q->st = st;
-		q->have = 0;
-		return -1;
-	}
-	q->have = 1;
-	q->p[0] = p[0];
-	q->p[1] = p[1];
-	return 0;
-}
-
-static int eco_objective(const double *p, double *value, void *data)
-{
-	struct eco *q = data;
-	if (eco_eval(q, p))
-		return -1;
-	*value = q->ok ? q->E / q->e_min_J : 1;
-	return 0;
-}
-
-#define ECO_MARGIN_S 0.01
-
-static int eco_constraint(const double *p, double *value, void *data)
-{
-	struct eco *q = data;
-	if (eco_eval(q, p))
-		return -1;
-	/* a hundredth of a second inside the schedule: COBYLA ends on the
-	 * constraint's boundary, a few milliseconds either side of it */
-	*value = q->ok ? (q->T - (q->scheduled_s - ECO_MARGIN_S)) / q->scheduled_s : 1;
-	return 0;
 }
 
 /* The two heuristics: one parameter x, bisected for the smallest x whose
@@ -196,73 +138,275 @@ static enum ts_status bisect_on_time(const struct heuristic *h,
 	return TS_OK;
 }
 
-/* (3) of ts_opt_eco_section: COBYLA over p = (cruise speed, coasting
- * point) from the better heuristic of @out; the answer into @p, simulated
- * again, so that @q holds its run. */
-static enum ts_status cobyla_drive(struct eco *q, const struct ts_eco_section *out,
-				   const struct ts_opt_opts *oo, double p[2])
+/* ---- (3) the optimal drive ---- */
+
+/* The advice of the dynamic programme, tuned to the schedule and polished
+ * by continuous knobs the grid does not have: k, every power and hold
+ * speed scaled by 1 + k (the ceiling still caps them), which runs the train
+ * faster the larger it is; and two moves (m), of the last point where
+ * traction gives way to coasting or braking, and of the last point after
+ * it where coasting gives way to braking (the coasting and braking points
+ * before the stop, free of the grid's steps). */
+struct tune {
+	struct eco *q;
+	const struct ts_advice *base;
+	size_t n;
+	struct ts_advice *adv; /* [n]: the tuned copy */
+	size_t bnd[2];         /* boundaries: between base[b] and base[b + 1]; n: none */
+	double mv[2];          /* their moves (m) */
+	double k;              /* the speed knob of the last drive */
+	double T, E;
+	int ok;
+};
+
+#define ECO_KNOB_MAX 0.1 /* k in [-0.1, 0.1] */
+
+static int traction(enum ts_action a)
 {
-	struct ts_err *e = q->e;
-	double scheduled_s = q->scheduled_s;
-	/* (quiet comparisons: a baseline without an answer is NAN) */
-	const struct ts_drive *start = !isnan(out->energy_mareco_J) &&
-						       !(isgreater(out->energy_mareco_J,
-								   out->energy_linear_J)) &&
-						       out->mareco.cruise_mps > 0
-					       ? &out->mareco
-					       : NULL;
-	p[0] = p[1] = 1;
-	if (start) {
-		p[0] = (start->cruise_mps - q->v_lo) / (q->v_hi - q->v_lo);
-		p[1] = (start->coast_from_m - q->s0) / (q->s1 - q->s0);
-	} else if (out->linear.ceiling_scale < 1) {
-		/* no coasting, cruise at the scaled top speed */
-		p[0] = (out->linear.ceiling_scale * q->v_hi - q->v_lo) / (q->v_hi - q->v_lo);
-		p[1] = 1;
+	return a == TS_ACT_POWER || a == TS_ACT_HOLD;
+}
+
+static void tune_setup(struct tune *t)
+{
+	t->bnd[0] = t->bnd[1] = t->n;
+	t->mv[0] = t->mv[1] = 0;
+	for (size_t k = 0; k + 1 < t->n; k++)
+		if (traction(t->base[k].action) && !traction(t->base[k + 1].action))
+			t->bnd[0] = k;
+	for (size_t k = t->bnd[0] + 1; k + 1 < t->n; k++)
+		if (t->base[k].action == TS_ACT_COAST && t->base[k + 1].action == TS_ACT_BRAKE)
+			t->bnd[1] = k;
+}
+
+/* The drive at knob @k with the moves t->mv, simulated: t->T, t->E, t->ok.
+ * A move keeps a metre of each stretch beside it. */
+static enum ts_status tune_at(struct tune *t, double k)
+{
+	memcpy(t->adv, t->base, t->n * sizeof *t->adv);
+	t->k = k;
+	for (size_t j = 0; j < t->n; j++)
+		if (traction(t->adv[j].action))
+			t->adv[j].speed_mps *= 1 + k;
+	for (int j = 0; j < 2; j++) {
+		size_t b = t->bnd[j];
+		if (b >= t->n)
+			continue;
+		double x = t->adv[b].to_m + t->mv[j];
+		x = fmax(x, t->adv[b].from_m + 1);
+		x = fmin(x, t->adv[b + 1].to_m - 1);
+		if (x > t->adv[b].from_m && x < t->adv[b + 1].to_m)
+			t->adv[b].to_m = t->adv[b + 1].from_m = x;
 	}
-	for (int k = 0; k < 2; k++)
-		p[k] = p[k] < 0 ? 0 : p[k] > 1 ? 1 : p[k];
-	struct ts_cobyla cp = {.n = 2, .lo = 0, .hi = 1, .objective = eco_objective,
-			       .objective_data = q, .ncons = 1, .cons = {eco_constraint},
-			       .cons_data = {q}, .rules = TS_COBYLA_XTOL_ABS | TS_COBYLA_FTOL_REL,
-			       .xtol_abs = 1e-5, .ftol_rel = 1e-6,
-			       .max_evals = oo->max_evals < 200 ? oo->max_evals : 200,
-			       .initial_step = 0.05};
-	double f;
-	int rc;
-	enum ts_cobyla_end end = ts_cobyla_run(&cp, p, &f, &rc);
-	if (end == TS_COBYLA_NOMEM)
-		return ts_err_set(e, TS_ERR_NOMEM, "NLopt: cannot create the optimizer");
-	if (end == TS_COBYLA_SETUP)
-		return ts_err_set(e, TS_ERR_SOLVER,
-				  "NLopt: COBYLA rejected the eco-driving problem (code %d)", rc);
-	if (end == TS_COBYLA_STOPPED && q->st)
-		return q->st;
-	if (end != TS_COBYLA_DONE)
-		return ts_err_set(e, TS_ERR_SOLVER, "NLopt: COBYLA failed on eco driving (code %d)",
-				  rc);
-	/* the answer, simulated again and checked: on time, and better */
-	q->have = 0;
-	if (eco_eval(q, p))
-		return q->st;
-	if (q->ok && q->T > scheduled_s && p[0] < 1) {
-		/* still late by a hair: the lowest faster cruise on time (bisection) */
-		double lo = p[0], hi = 1, pk[2] = {1, p[1]};
-		for (int it = 0; it < 40 && hi - lo > 1e-7; it++) {
-			pk[0] = (lo + hi) / 2;
-			if (eco_eval(q, pk))
-				return q->st;
-			if (q->ok && q->T <= scheduled_s)
-				hi = pk[0];
-			else
-				lo = pk[0];
+	struct ts_drive d = TS_DRIVE_INIT;
+	d.nadvice = t->n;
+	d.advice = t->adv;
+	return drive_once(t->q, &d, &t->T, &t->E, &t->ok);
+}
+
+/* Is the tuned drive on time: within [T_sched - ECO_WINDOW_S, T_sched]? */
+#define ECO_WINDOW_S 0.01
+
+/* The knob k that puts the drive on time, from @k0, by bisection (T falls
+ * as k grows; a failed drive, stopping short of the stop, counts as late);
+ * @early_ok: a drive on time at k0 is taken as it is. */
+static enum ts_status tune_to_schedule(struct tune *t, double k0, int early_ok)
+{
+	double sched = t->q->scheduled_s;
+	enum ts_status st = tune_at(t, k0);
+	if (st)
+		return st;
+	int late = !t->ok || t->T > sched;
+	if (!late && (early_ok || t->T >= sched - ECO_WINDOW_S))
+		return TS_OK;
+	double lo = late ? k0 : -ECO_KNOB_MAX, hi = late ? ECO_KNOB_MAX : k0;
+	if (late && (st = tune_at(t, hi)))
+		return st;
+	if (late && (!t->ok || t->T > sched))
+		return TS_OK; /* no setting is on time: the caller's fallback */
+	double best = hi;
+	for (int it = 0; it < 50 && hi - lo > 1e-9; it++) {
+		double mid = (lo + hi) / 2;
+		if ((st = tune_at(t, mid)))
+			return st;
+		if (t->ok && t->T <= sched) {
+			hi = mid;
+			best = mid;
+			if (t->T >= sched - ECO_WINDOW_S)
+				return TS_OK;
+		} else {
+			lo = mid;
 		}
-		p[0] = hi;
-		q->have = 0;
-		if (eco_eval(q, p))
-			return q->st;
+	}
+	return tune_at(t, best);
+}
+
+/* The knob that puts the drive with the moves t->mv on time, from @k0:
+ * regula falsi on T(k) - (T_sched - ECO_WINDOW_S / 2), T smooth in k, then
+ * bisection where it does not settle. */
+static enum ts_status retime(struct tune *t, double k0)
+{
+	double sched = t->q->scheduled_s, aim = sched - ECO_WINDOW_S / 2;
+	enum ts_status st = tune_at(t, k0);
+	if (st || (t->ok && t->T <= sched && t->T >= sched - ECO_WINDOW_S))
+		return st;
+	if (t->ok) {
+		double ka = k0, fa = t->T - aim, kb = k0 + (fa > 0 ? 0.002 : -0.002);
+		for (int it = 0; it < 8; it++) {
+			if ((st = tune_at(t, kb)))
+				return st;
+			if (!t->ok || fabs(kb) > ECO_KNOB_MAX)
+				break;
+			double fb = t->T - aim;
+			if (t->T <= sched && t->T >= sched - ECO_WINDOW_S)
+				return TS_OK;
+			if (fb == fa)
+				break;
+			double kc = kb - fb * (kb - ka) / (fb - fa);
+			ka = kb;
+			fa = fb;
+			kb = kc;
+		}
+	}
+	return tune_to_schedule(t, k0, 0);
+}
+
+/* The polish: each move in turn (the coasting point, the braking point,
+ * the coasting point again) by golden-section search over ECO_POLISH_M
+ * either side, ECO_POLISH_STEPS steps, each drive retimed to the schedule;
+ * the best drive on time kept, simulated again into t. */
+#define ECO_POLISH_M 400.0
+#define ECO_POLISH_STEPS 12
+
+struct best {
+	double E, mv[2], k;
+};
+
+/* The energy at move @x of boundary @j, retimed (INFINITY where none is on
+ * time), into *@E_J; the best so far in @b. */
+static enum ts_status polish_at(struct tune *t, int j, double x, struct best *b, double *E_J)
+{
+	t->mv[j] = x;
+	enum ts_status st = retime(t, b->k);
+	if (st)
+		return st;
+	*E_J = t->ok && t->T <= t->q->scheduled_s ? t->E : INFINITY;
+	if (*E_J < b->E) {
+		b->E = *E_J;
+		b->mv[0] = t->mv[0];
+		b->mv[1] = t->mv[1];
+		b->k = t->k;
 	}
 	return TS_OK;
+}
+
+static enum ts_status golden(struct tune *t, int j, struct best *b)
+{
+	const double r = 0.6180339887498949; /* (sqrt 5 - 1) / 2 */
+	double lo = b->mv[j] - ECO_POLISH_M, hi = b->mv[j] + ECO_POLISH_M;
+	double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), E1, E2;
+	t->mv[0] = b->mv[0];
+	t->mv[1] = b->mv[1];
+	enum ts_status st;
+	if ((st = polish_at(t, j, x1, b, &E1)) || (st = polish_at(t, j, x2, b, &E2)))
+		return st;
+	for (int it = 0; it < ECO_POLISH_STEPS && !st; it++) {
+		if (E1 <= E2) {
+			hi = x2;
+			x2 = x1;
+			E2 = E1;
+			x1 = hi - r * (hi - lo);
+			st = polish_at(t, j, x1, b, &E1);
+		} else {
+			lo = x1;
+			x1 = x2;
+			E1 = E2;
+			x2 = lo + r * (hi - lo);
+			st = polish_at(t, j, x2, b, &E2);
+		}
+	}
+	return st;
+}
+
+static enum ts_status polish(struct tune *t)
+{
+	struct best b = {t->E, {t->mv[0], t->mv[1]}, t->k};
+	static const int order[3] = {0, 1, 0};
+	enum ts_status st;
+	for (int o = 0; o < 3; o++)
+		if (t->bnd[order[o]] < t->n && (st = golden(t, order[o], &b)))
+			return st;
+	t->mv[0] = b.mv[0];
+	t->mv[1] = b.mv[1];
+	return retime(t, b.k);
+}
+
+/* The dynamic programme's drive for section q->i, replayed by the
+ * simulator and tuned to the schedule: into @out's optimal figures and
+ * advice (@adv, owned by the caller on success). */
+static enum ts_status optimal_drive(struct eco *q, const struct ts_route *route,
+				    struct ts_eco_section *out, struct ts_advice **adv, size_t *nadv)
+{
+	struct ts_err *e = q->e;
+	*adv = NULL;
+	*nadv = 0;
+	struct ts_eco_dp_grid *g = NULL;
+	enum ts_status st = ts_eco_dp_new(q->sim, route, q->i, NULL, &g, e);
+	if (st)
+		return st;
+	struct ts_eco_dp dp;
+	memset(&dp, 0, sizeof dp);
+	struct tune t = {.q = q};
+	/* the programme's own running time differs from the simulator's by its
+	 * grid: aim it at the schedule less what its last answer was late by,
+	 * at most three times */
+	double target = q->scheduled_s;
+	for (int round = 0; round < 3; round++) {
+		if ((st = ts_eco_dp_search(g, target, &dp, e)))
+			break;
+		free(t.adv);
+		t.adv = malloc((dp.nadvice ? dp.nadvice : 1) * sizeof *t.adv);
+		if (!t.adv) {
+			st = ts_err_set(e, TS_ERR_NOMEM, "out of memory for the driver advice");
+			break;
+		}
+		t.base = dp.advice;
+		t.n = dp.nadvice;
+		tune_setup(&t);
+		/* a drive that has all the time it wants (no cost of time left)
+		 * may arrive early, as the optimum then does */
+		int early_ok = !(dp.lambda_J_per_s > 0);
+		if ((st = tune_to_schedule(&t, 0, early_ok)))
+			break;
+		if (t.ok && t.T <= q->scheduled_s) {
+			/* both knobs polished, and the speeds tuned to the
+			 * schedule again at the coasting point found */
+			if (!early_ok)
+				st = polish(&t);
+			break;
+		}
+		if (!dp.met || !t.ok)
+			break;
+		target -= t.T - q->scheduled_s + ECO_WINDOW_S;
+	}
+	ts_eco_dp_free(g);
+	if (!st && t.ok && t.T <= q->scheduled_s) {
+		out->optimal_s = t.T;
+		out->energy_optimal_J = t.E;
+		*adv = t.adv;
+		*nadv = t.n;
+		t.adv = NULL;
+	} else if (!st) {
+		out->optimal_why = dp.met ? "the optimal drive's advice is not on time when driven"
+					  : "no drive on the optimizer's grid arrives on time";
+	}
+	free(t.adv);
+	ts_eco_dp_release(&dp);
+	if (st == TS_ERR_PHYSICS) {
+		/* the grid holds no drive: the baselines stand */
+		out->optimal_why = "the optimizer found no drive of the section";
+		return TS_OK;
+	}
+	return st;
 }
 
 void ts_eco_section_release(struct ts_eco_section *s)
@@ -295,6 +439,7 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 				  const struct ts_opt_opts *oo, struct ts_eco_section *out,
 				  struct ts_err *e)
 {
+	(void)oo; /* no setting of the searches left to the caller */
 	memset(out, 0, sizeof *out);
 	struct eco q;
 	memset(&q, 0, sizeof q);
@@ -359,18 +504,14 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 		return st;
 	if (isnan(out->mareco_s))
 		out->mareco_why = "no cruise speed with its coasting point arrives on time";
-	/* (3) the optimal drive */
-	double p[2];
-	if ((st = cobyla_drive(&q, out, oo, p)))
+	/* (3) the optimal drive: the dynamic programme, replayed and tuned */
+	struct ts_advice *adv;
+	size_t nadv;
+	if ((st = optimal_drive(&q, route, out, &adv, &nadv)))
 		return st;
-	struct ts_drive nd;
-	drive_from(&q, p, &nd);
-	if (q.ok && q.T <= scheduled_s) {
-		out->optimal_s = q.T;
-		out->energy_optimal_J = q.E;
-	} else {
-		out->optimal_why = "no drive found on time";
-	}
+	struct ts_drive nd = TS_DRIVE_INIT;
+	nd.nadvice = nadv;
+	nd.advice = adv;
 	struct {
 		const char *name;
 		double T, E;
@@ -384,8 +525,9 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 			out->energy_eco_J = cand[k].E;
 			out->eco_s = cand[k].T;
 			if ((st = keep_advice(out, cand[k].d, e)))
-				return st;
+				break;
 		}
+	free(adv);
 	out->evaluations = q.evals;
-	return TS_OK;
+	return st;
 }

@@ -1084,13 +1084,14 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 		}
 		struct lock_state before;
 		enum ts_regime reg_before = s->reg;
+		int ebrake_before = s->ebrake;
 		double v_before = u->y[Y_V];
 		if (lp.plain)
 			sim_lock_save(s, &before);
 		if ((st = decide(u, NULL, hint, e)) || (st = check_short(u, 0, t_run0, e)))
 			return st;
-		if (lp.plain && s->reg == reg_before && u->y[Y_V] == v_before &&
-		    sim_lock_restore_same(s, &before))
+		if (lp.plain && s->reg == reg_before && s->ebrake == ebrake_before &&
+		    u->y[Y_V] == v_before && sim_lock_restore_same(s, &before))
 			lp.fresh = 0; /* the same equations on: only the roots moved on */
 		lp.plain = 0;
 		sim_record(u, s->reg, u->t - t_run0);

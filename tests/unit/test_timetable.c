@@ -372,24 +372,40 @@ static void flat_saving(void)
 	r425_drive(30, R425_END, 0.125, &T_min, &E_min);
 	CHECK_NEAR(r.minimum_s, T_min, 0, 1e-7, "minimum running time (reference)");
 	CHECK_NEAR(r.energy_minimum_J, E_min, 0, 1e-7, "minimum-time energy (reference)");
-	/* the best drive the eco search can find, cruise and then coast, is the
-	 * reference optimum within the schedule less the search's 0.01 s:
+	/* On level track the optimal control is full effort, holding a speed,
+	 * coasting and braking; the best drive of that shape, cruising and then
+	 * coasting, is the reference optimum within the schedule less 0.01 s:
 	 * cruising at 101.154 km/h, coasting from 16.329 km, 64.51373 kWh, a
-	 * saving of 1 - 64.51373/77.27707 = 16.516 %.  Tolerance 1e-6 of the
-	 * energy: the reference's step moves it by 1.1e-7, and 1e-6 allows the
-	 * cruise speed 0.04 km/h off the optimum (COBYLA's tolerance is 1e-5 of
-	 * the 24 m/s range, 0.0009 km/h). */
+	 * saving of 1 - 64.51373/77.27707 = 16.516 %.  The eco drive (the
+	 * dynamic programme on its 0.1 m/s by 15 m grid, its advice replayed
+	 * and its speeds and coasting point polished) lands 3e-4 above it:
+	 * tolerance 1e-3 of the energy (0.065 kWh), 1e-3 of the saving, the
+	 * speed held within 0.5 km/h and the coasting point within 100 m (the
+	 * energy is flat in both near the optimum: 0.5 km/h off costs 2e-5). */
 	double vc, xc, E_opt = r425_optimum(767 - 0.01, &vc, &xc);
+	double hold_mps = 0, hold_m = 0, coast_m = NAN;
+	for (size_t k = 0; k < r.nadvice; k++) {
+		const struct ts_advice *a = &r.advice[k];
+		if (a->action == TS_ACT_HOLD && a->to_m - a->from_m > hold_m) {
+			hold_m = a->to_m - a->from_m;
+			hold_mps = a->speed_mps;
+			coast_m = k + 1 < r.nadvice && r.advice[k + 1].action == TS_ACT_COAST ? a->to_m
+											     : NAN;
+		}
+	}
 	printf("# flat eco: reference optimum %.4f km/h, coasting from %.2f m, %.6f kWh; "
-	       "eco %.4f km/h, %.2f m, %.6f kWh; minimum %.6f kWh (reference %.6f)\n", vc * 3.6,
-	       xc, E_opt / 3.6e6, r.eco.cruise_mps * 3.6, r.eco.coast_from_m, r.energy_eco_J / 3.6e6,
+	       "eco holds %.4f km/h, coasts from %.2f m, %.6f kWh; minimum %.6f kWh (reference %.6f)\n",
+	       vc * 3.6, xc, E_opt / 3.6e6, hold_mps * 3.6, coast_m, r.energy_eco_J / 3.6e6,
 	       r.energy_minimum_J / 3.6e6, E_min / 3.6e6);
 	CHECK(!strcmp(r.eco_method, "optimal"), "the optimal drive is the best (%s)", r.eco_method);
-	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-6, "eco energy: the reference optimum");
-	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 3e-6, 0,
+	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-3, "eco energy: the reference optimum");
+	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 1e-3, 0,
 		   "the saving: the reference's 16.516 %");
-	CHECK_NEAR(r.eco.cruise_mps, vc, 0.2 / 3.6, 0, "cruising within 0.2 km/h of the optimum");
-	CHECK(r.eco_s <= 767 && r.eco_s >= 766, "arrives within 1 s of the schedule: %.3f s", r.eco_s);
+	CHECK_NEAR(hold_mps, vc, 0.5 / 3.6, 0, "holding within 0.5 km/h of the optimum");
+	CHECK_NEAR(coast_m, xc, 100, 0, "coasting from within 100 m of the optimum's point");
+	CHECK(r.eco_s <= 767 && r.eco_s >= 767 - 0.01, "arrives within 0.01 s of the schedule: %.3f s",
+	      r.eco_s);
+	ts_eco_section_release(&r);
 	close_tt(&u);
 }
 
