@@ -8,21 +8,15 @@
 
 #include "internal.h"
 
-enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e)
+enum ts_status ts_csv_text(const char *path, char *buf, size_t *len, struct ts_err *e)
 {
-	char *buf;
-	size_t len;
-	*out = NULL;
-	enum ts_status st = ts_read_file(path, &buf, &len, e);
-	if (st)
-		return st;
 	/* a UTF-8 byte-order mark, as spreadsheets write one, is skipped as the
 	 * YAML reader skips it; columns count from the character after it */
-	if (len >= 3 && !memcmp(buf, "\xEF\xBB\xBF", 3)) {
-		len -= 3;
-		memmove(buf, buf + 3, len + 1);
+	if (*len >= 3 && !memcmp(buf, "\xEF\xBB\xBF", 3)) {
+		*len -= 3;
+		memmove(buf, buf + 3, *len + 1);
 	}
-	const char *nul = memchr(buf, '\0', len);
+	const char *nul = memchr(buf, '\0', *len);
 	if (nul) {
 		/* the NUL byte as a line and column */
 		int nline = 1, ncol = 1;
@@ -35,9 +29,23 @@ enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e)
 				ncol++;
 			}
 		}
-		free(buf);
 		return ts_err_at(e, TS_ERR_SYNTAX, path, nline, ncol,
 				 "binary file (NUL byte at offset %zu); expected CSV text", off);
+	}
+	return TS_OK;
+}
+
+enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e)
+{
+	char *buf;
+	size_t len;
+	*out = NULL;
+	enum ts_status st = ts_read_file(path, &buf, &len, e);
+	if (st)
+		return st;
+	if ((st = ts_csv_text(path, buf, &len, e))) {
+		free(buf);
+		return st;
 	}
 	*out = buf;
 	return TS_OK;

@@ -59,6 +59,9 @@ const char *ts_file_kind(unsigned mode);
  * UTF-8 byte-order mark at its start is dropped; a file holding a NUL byte
  * is refused with that byte's line and column. */
 enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e);
+/** The same checks on text already read (@buf, NUL-terminated, *@len bytes):
+ * a byte-order mark dropped in place (*@len shortened), a NUL byte refused. */
+enum ts_status ts_csv_text(const char *path, char *buf, size_t *len, struct ts_err *e);
 /** The next line with content from *@cursor, cut off in place at its
  * newline; blank lines and # comments are skipped.  *@lineno counts every
  * line taken, so it is the returned line's number (or, at the end, the

@@ -15,6 +15,7 @@
 #include "trainsim/physics.h"
 #include "trainsim/output.h"
 #include "trainsim/sim.h"
+#include "trainsim/advice.h"
 #include "trainsim/opt.h"
 #include "trainsim/timetable.h"
 #include "trainsim/plot.h"
