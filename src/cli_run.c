@@ -332,14 +332,14 @@ int cmd_run(int argc, char **argv)
 		goto done;
 	}
 	const struct ts_run_dynamics *view = a.dynamics ? &dyn.view : NULL;
-	ts_report_run_json(&sum, rt, t, &a.so, &res, view);
+	ts_report_run_json(&sum, rt, t, &a.so, &res, view, NULL);
 	if (a.so.record)
 		ts_report_course_csv(&course, &res);
 	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn);
 	if (!rc && a.c.json) {
 		rc = cli_stdout(&sum);
 	} else if (!rc) {
-		ts_report_run_text(&text, rt, t, &a.so, &res, view);
+		ts_report_run_text(&text, rt, t, &a.so, &res, view, NULL);
 		rc = cli_stdout(&text);
 	}
 done:

@@ -201,6 +201,11 @@ static inline int ts_kn_digits(double a_N, double b_N)
 int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
 			     double *factor);
 
+/** Whether the input energy of a run of @t is fuel (a traction unit is a
+ * diesel), as the simulator decides it for ts_sim_result.diesel
+ * (report_json.c). */
+int ts_report_diesel(const struct ts_train *t);
+
 /* --load-transfer at one speed: one traction unit of a group under its own
  * available effort, quasi-static (pitch.h) */
 struct ts_report_unit {

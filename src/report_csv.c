@@ -1,5 +1,6 @@
 /* report_csv.c - the CSV tables trainsim writes: the driving course of a
- * run (`run --csv`, `timetable --csv`, course.csv of an --out set). Every
+ * run (`run --csv`, `timetable --csv`, course.csv of an --out set), the
+ * driver advice (advice.csv) and the load and gradient tables.  Every
  * column's unit is in its name. */
 #include <math.h>
 
@@ -17,6 +18,33 @@ void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
 			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
 			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
 			      w->energy_J / 3.6e6);
+	}
+}
+
+void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *rt,
+			  const struct ts_drive *drives, size_t ns)
+{
+	ts_buf_printf(b, "section,from_m,to_m,action,speed_kmh\n");
+	for (size_t i = 0; i < ns && i + 1 < rt->nstops; i++) {
+		struct ts_advice one;
+		const struct ts_advice *a;
+		size_t n = ts_advice_of_drive(&drives[i], rt->stops[i].at_m, rt->stops[i + 1].at_m,
+					      &one, &a);
+		if (!n) {
+			char what[256], s0[200], s1[200];
+			ts_advice_drive_phrase(what, sizeof what, &drives[i]);
+			/* a comment, which the reader skips (the section is then
+			 * driven in minimum time); the names escaped so that it
+			 * stays one line */
+			ts_escape_text(s0, sizeof s0, rt->stops[i].name);
+			ts_escape_text(s1, sizeof s1, rt->stops[i + 1].name);
+			ts_buf_printf(b, "# section %zu (%s - %s): the drive is no driver advice (%s)\n",
+				      i + 1, s0, s1, what);
+		}
+		for (size_t k = 0; k < n; k++)
+			if (!ts_advice_too_short(&a[k]))
+				ts_buf_printf(b, "%zu,%.4f,%.4f,%s,%.4f\n", i + 1, a[k].from_m, a[k].to_m,
+					      ts_action_name(a[k].action), a[k].speed_mps * 3.6);
 	}
 }
 

@@ -34,6 +34,46 @@ void ts_report_warnings(struct ts_json *j, int n, const char (*w)[TS_SIM_WARNING
 	ts_json_close(j, ']');
 }
 
+/* "advice": [...] of section @i of @rt driven as @d (NULL: minimum time),
+ * the stretches of ts_advice_of_drive less those too short to read back,
+ * and "advice_why": why there is none (null with advice) */
+static void json_advice(struct ts_json *j, const struct ts_route *rt, size_t i,
+			const struct ts_drive *d)
+{
+	struct ts_advice one;
+	const struct ts_advice *a;
+	size_t n = ts_advice_of_drive(d, rt->stops[i].at_m, rt->stops[i + 1].at_m, &one, &a);
+	ts_json_open(j, "advice", '[');
+	for (size_t k = 0; k < n; k++) {
+		if (ts_advice_too_short(&a[k]))
+			continue;
+		ts_json_open(j, NULL, '{');
+		ts_json_num(j, "from_m", a[k].from_m);
+		ts_json_num(j, "to_m", a[k].to_m);
+		ts_json_str(j, "action", ts_action_name(a[k].action));
+		ts_json_num(j, "speed_kmh", a[k].speed_mps * 3.6);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+	if (n) {
+		ts_json_num(j, "advice_why", NAN);
+	} else {
+		char what[256], why[320];
+		ts_advice_drive_phrase(what, sizeof what, d);
+		snprintf(why, sizeof why, "the drive is no driver advice: %s", what);
+		ts_json_str(j, "advice_why", why);
+	}
+}
+
+/* @key: the sentence @why, or null without one */
+static void json_why(struct ts_json *j, const char *key, const char *why)
+{
+	if (why)
+		ts_json_str(j, key, why);
+	else
+		ts_json_num(j, key, NAN);
+}
+
 /* ---- a run ---- */
 
 static const char *wheelset_name(int w)
@@ -144,9 +184,10 @@ static void json_load_transfer(struct ts_json *j, const struct ts_train *t,
 	ts_json_close(j, ']');
 }
 
-/* the stops and the sections of a run, two lists */
+/* the stops and the sections of a run, two lists; each section with its
+ * advice when the run was driven by @adv */
 static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
-				const struct ts_sim_result *r)
+				const struct ts_sim_result *r, const struct ts_advice_plan *adv)
 {
 	ts_json_open(j, "stops", '[');
 	for (size_t i = 0; i < r->nstops; i++) {
@@ -173,6 +214,8 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 		ts_json_num(j, "energy_regen_kwh", kwh(s->energy_regen_J));
 		ts_json_num(j, "energy_aux_kwh", kwh(s->energy_aux_J));
 		ts_json_num(j, "energy_input_kwh", kwh(s->energy_input_J));
+		if (adv && s->from < adv->nsections && s->to == s->from + 1)
+			json_advice(j, rt, s->from, &adv->drives[s->from]);
 		ts_json_close(j, '}');
 	}
 	ts_json_close(j, ']');
@@ -180,7 +223,7 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 
 void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
 			const struct ts_sim_opts *o, const struct ts_sim_result *r,
-			const struct ts_run_dynamics *d)
+			const struct ts_run_dynamics *d, const struct ts_advice_plan *adv)
 {
 	struct ts_json j;
 	ts_json_init(&j, b);
@@ -188,6 +231,8 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 	ts_json_str(&j, "route", rt->name);
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
+	if (adv)
+		ts_json_str(&j, "advice_file", adv->file);
 	ts_json_num(&j, "mass_t", t->mass_kg / 1000);
 	ts_json_num(&j, "length_m", t->length_m);
 	ts_json_num(&j, "run_time_s", r->run_time_s);
@@ -217,7 +262,7 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 	ts_report_warnings(&j, r->nwarnings, r->warnings);
 	ts_json_int(&j, "integrator_steps", r->steps);
 	ts_json_int(&j, "rhs_evaluations", r->rhs_evals);
-	json_stops_sections(&j, rt, r);
+	json_stops_sections(&j, rt, r, adv);
 	if (o->phys.load_transfer)
 		json_load_transfer(&j, t, &o->phys);
 	if (d)
@@ -226,6 +271,16 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 }
 
 /* ---- a timetable ---- */
+
+int ts_report_diesel(const struct ts_train *t)
+{
+	/* as the simulator decides it for a run (sim.c): a diesel traction unit
+	 * makes the input energy fuel */
+	for (size_t i = 0; i < t->ngroups; i++)
+		if (t->groups[i].v->has_traction && t->groups[i].v->diesel)
+			return 1;
+	return 0;
+}
 
 static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 			    const struct ts_route *rt, const struct ts_tt_check *c, size_t i)
@@ -254,13 +309,19 @@ static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 		ts_json_num(j, "eco_coast_from_m", s->eco.eco.coast_from_m);
 		ts_json_num(j, "allowed_s", s->allowed_s);
 		ts_json_num(j, "arrival_error_s", s->eco.eco_s - s->allowed_s);
+		ts_json_num(j, "optimal_s", s->eco.optimal_s);
+		ts_json_num(j, "energy_optimal_kwh", kwh(s->eco.energy_optimal_J));
+		json_why(j, "optimal_why", isnan(s->eco.optimal_s) ? s->eco.optimal_why : NULL);
 		ts_json_num(j, "linear_s", s->eco.linear_s);
 		ts_json_num(j, "energy_linear_kwh", kwh(s->eco.energy_linear_J));
+		json_why(j, "linear_why", isnan(s->eco.linear_s) ? s->eco.linear_why : NULL);
 		ts_json_num(j, "mareco_s", s->eco.mareco_s);
 		ts_json_num(j, "energy_mareco_kwh", kwh(s->eco.energy_mareco_J));
+		json_why(j, "mareco_why", isnan(s->eco.mareco_s) ? s->eco.mareco_why : NULL);
 		ts_json_num(j, "saving_percent",
 			    100 * (1 - s->eco.energy_eco_J / s->eco.energy_minimum_J));
 		ts_json_int(j, "simulations", s->eco.evaluations);
+		json_advice(j, rt, i, &s->eco.eco);
 	}
 	ts_json_close(j, '}');
 }
@@ -276,6 +337,7 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_str(&j, "route", rt->name);
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
+	ts_json_str(&j, "energy_input_is", ts_report_diesel(t) ? "fuel" : "pantograph");
 	ts_json_open(&j, "sections", '[');
 	for (size_t i = 0; i < c->nsections; i++)
 		json_tt_section(&j, tt, rt, c, i);

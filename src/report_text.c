@@ -27,6 +27,55 @@ void ts_report_text_warnings(struct ts_buf *b, int width, int n,
 		ts_buf_printf(b, "%-*s%s\n", width, "warning", w[i]);
 }
 
+/* ---- driver advice (a run driven by it, a timetable with eco) ---- */
+
+/* The speed of advice stretch @a as the table shows it: "ceiling" for a
+ * power or hold stretch at the ceiling (0), "-" for a coast that gives
+ * none, else km/h */
+static const char *advice_speed(char *buf, size_t n, const struct ts_advice *a)
+{
+	if (a->speed_mps == 0 && (a->action == TS_ACT_POWER || a->action == TS_ACT_HOLD))
+		snprintf(buf, n, "ceiling");
+	else if (a->speed_mps == 0 && a->action == TS_ACT_COAST)
+		snprintf(buf, n, "-");
+	else
+		snprintf(buf, n, "%.1f", a->speed_mps * 3.6);
+	return buf;
+}
+
+/* The driver advice of every section driven as @drives: its stretches,
+ * the section's stops on its first, or what the drive does where it is no
+ * advice */
+static void text_advice(struct ts_buf *b, const struct ts_route *rt, const struct ts_drive *drives,
+			size_t ns)
+{
+	ts_buf_printf(b, "\ndriver advice\n%-10s %-10s %9s %9s  %-6s %10s\n", "from", "to",
+		      "from km", "to km", "action", "km/h");
+	for (size_t i = 0; i < ns && i + 1 < rt->nstops; i++) {
+		struct ts_advice one;
+		const struct ts_advice *a;
+		size_t n = ts_advice_of_drive(&drives[i], rt->stops[i].at_m, rt->stops[i + 1].at_m,
+					      &one, &a);
+		int first = 1;
+		for (size_t k = 0; k < n; k++) {
+			char v[32];
+			if (ts_advice_too_short(&a[k]))
+				continue;
+			ts_buf_printf(b, "%-10.10s %-10.10s %9.3f %9.3f  %-6s %10s\n",
+				      first ? rt->stops[i].name : "", first ? rt->stops[i + 1].name : "",
+				      a[k].from_m / 1000, a[k].to_m / 1000, ts_action_name(a[k].action),
+				      advice_speed(v, sizeof v, &a[k]));
+			first = 0;
+		}
+		if (first) {
+			char what[256];
+			ts_advice_drive_phrase(what, sizeof what, &drives[i]);
+			ts_buf_printf(b, "%-10.10s %-10.10s no advice: %s\n", rt->stops[i].name,
+				      rt->stops[i + 1].name, what);
+		}
+	}
+}
+
 /* ---- a run ---- */
 
 static const char *wheelset_name(int w)
@@ -125,7 +174,7 @@ static void text_stops(struct ts_buf *b, const struct ts_sim_result *r)
 
 void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
 			const struct ts_sim_opts *o, const struct ts_sim_result *r,
-			const struct ts_run_dynamics *dyn)
+			const struct ts_run_dynamics *dyn, const struct ts_advice_plan *adv)
 {
 	char a[32];
 	hms(a, sizeof a, r->run_time_s);
@@ -149,12 +198,18 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 		      r->diesel ? "fuel" : "at the pantograph", kwh(r->energy_input_J),
 		      r->distance_m >= TS_RES_LENGTH_M ? kwh(r->energy_input_J) / (r->distance_m / 1000)
 							 : 0);
+	if (adv)
+		ts_buf_printf(b, "advice         %s: %zu stretch%s in %zu of %zu sections, the "
+				 "others at full effort\n", adv->file, adv->nstretches,
+			      adv->nstretches == 1 ? "" : "es", adv->nadvised, adv->nsections);
 	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
 	text_stops(b, r);
 	if (dyn)
 		text_dynamics(b, dyn);
 	if (o->phys.load_transfer)
 		text_load_transfer(b, t, &o->phys);
+	if (adv)
+		text_advice(b, rt, adv->drives, adv->nsections);
 }
 
 /* ---- a timetable ---- */
@@ -171,27 +226,60 @@ static const char *pct(char *buf, size_t n, int w, double num, double den)
 	return buf;
 }
 
+/* @x with one decimal right-aligned in @w columns, or "-" where it is no
+ * number (a baseline that found no drive on time) */
+static const char *num1(char *buf, size_t n, int w, double x)
+{
+	if (isfinite(x))
+		snprintf(buf, n, "%*.1f", w, x);
+	else
+		snprintf(buf, n, "%*s", w, "-");
+	return buf;
+}
+
 static void text_tt_section(struct ts_buf *b, const struct ts_timetable *tt,
 			    const struct ts_route *rt, const struct ts_tt_check *c, size_t i)
 {
 	const struct ts_tt_section *s = &c->sections[i];
 	double slack = s->scheduled_s - s->eco.minimum_s;
-	char p1[32], p2[32];
+	char p1[32], p2[32], lin[32], mar[32];
 	ts_buf_printf(b, "%-10.10s %-10.10s %9.1f %9.1f %8.1f %s %10.1f", rt->stops[i].name,
 		      rt->stops[i + 1].name, s->scheduled_s, s->eco.minimum_s, slack,
 		      pct(p1, sizeof p1, 7, slack, s->eco.minimum_s), kwh(s->eco.energy_minimum_J));
 	if (c->eco)
-		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s %-7s", s->eco.eco_s,
-			      kwh(s->eco.energy_eco_J), kwh(s->eco.energy_linear_J),
-			      kwh(s->eco.energy_mareco_J),
+		ts_buf_printf(b, " %9.1f %9.1f %s %s %s %-7s", s->eco.eco_s,
+			      kwh(s->eco.energy_eco_J),
+			      num1(lin, sizeof lin, 9, kwh(s->eco.energy_linear_J)),
+			      num1(mar, sizeof mar, 9, kwh(s->eco.energy_mareco_J)),
 			      pct(p2, sizeof p2, 7, s->eco.energy_minimum_J - s->eco.energy_eco_J,
 				  s->eco.energy_minimum_J),
-			      s->eco.eco_method);
+			      s->eco.eco_method ? s->eco.eco_method : "");
 	if (slack < 0)
 		ts_buf_printf(b, "  INFEASIBLE: lacks %.1f s", -slack);
 	else if (tt->supplement != TS_SUPP_NONE && slack < s->required_s)
 		ts_buf_printf(b, "  supplement short by %.1f s", s->required_s - slack);
 	ts_buf_printf(b, "\n");
+}
+
+/* Why a baseline or the optimal drive has no figure ("-" in the table),
+ * one note a line under the totals */
+static void text_tt_notes(struct ts_buf *b, const struct ts_route *rt, const struct ts_tt_check *c)
+{
+	for (size_t i = 0; i < c->nsections; i++) {
+		const struct ts_eco_section *x = &c->sections[i].eco;
+		const struct {
+			const char *name;
+			double s;
+			const char *why;
+		} way[3] = {{"optimal", x->optimal_s, x->optimal_why},
+			    {"linear", x->linear_s, x->linear_why},
+			    {"mareco", x->mareco_s, x->mareco_why}};
+		for (int k = 0; k < 3; k++)
+			if (isnan(way[k].s))
+				ts_buf_printf(b, "\nnote       %s - %s, %s: %s", rt->stops[i].name,
+					      rt->stops[i + 1].name, way[k].name,
+					      way[k].why ? way[k].why : "no drive on time");
+	}
 }
 
 /* the scheduled, minimum-time and driven clock times at every stop */
@@ -232,14 +320,19 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 		text_tt_section(b, tt, rt, c, i);
 	double T_sch = c->totals.scheduled_s, T_min = c->totals.minimum_s;
 	double E_min = c->totals.energy_minimum_J, E_eco = c->totals.energy_eco_J;
-	char p1[32], p2[32];
+	char p1[32], p2[32], lin[32], mar[32];
 	ts_buf_printf(b, "%-10s %-10s %9.1f %9.1f %8.1f %s %10.1f", "total", "", T_sch, T_min,
 		      T_sch - T_min, pct(p1, sizeof p1, 7, T_sch - T_min, T_min), kwh(E_min));
-	if (c->eco)
-		ts_buf_printf(b, " %9.1f %9.1f %9.1f %9.1f %s", c->totals.eco_s, kwh(E_eco),
-			      kwh(c->totals.energy_linear_J), kwh(c->totals.energy_mareco_J),
+	if (c->eco) {
+		ts_buf_printf(b, " %9.1f %9.1f %s %s %s", c->totals.eco_s, kwh(E_eco),
+			      num1(lin, sizeof lin, 9, kwh(c->totals.energy_linear_J)),
+			      num1(mar, sizeof mar, 9, kwh(c->totals.energy_mareco_J)),
 			      pct(p2, sizeof p2, 7, E_min - E_eco, E_min));
+		text_tt_notes(b, rt, c);
+	}
 	text_tt_stops(b, tt, c);
+	if (c->eco)
+		text_advice(b, rt, c->drives, c->nsections);
 }
 
 /* ---- one answer of maxload and maxgrade ---- */

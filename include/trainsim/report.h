@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "trainsim/advice.h"
 #include "trainsim/opt.h"
 #include "trainsim/output.h"
 #include "trainsim/pitch.h"
@@ -53,32 +54,42 @@ struct ts_run_dynamics {
  * The JSON object of `trainsim run --json` (and its summary.json) for the
  * run @r of @train over @route made with @opts (its phys.load_transfer adds
  * "load_transfer", a min_speed_mps > 0 the minimum-speed keys), with the
- * "dynamics" object of @dyn (NULL: none).  Keys and units: docs/FORMATS.md.
+ * "dynamics" object of @dyn (NULL: none); a run driven by the advice @adv
+ * (NULL: none) names its "advice_file" and gives each section its
+ * "advice" (as the timetable's).  Keys and units: docs/FORMATS.md.
  */
 void ts_report_run_json(struct ts_buf *b, const struct ts_route *route,
 			const struct ts_train *train, const struct ts_sim_opts *opts,
-			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn);
+			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn,
+			const struct ts_advice_plan *adv);
 
 /** The text summary of `trainsim run` for the same run: totals, warnings,
  * the stops with their sections, then with @dyn the resonance stretches
- * and the pitch, with load transfer the adhesion limits at the start. */
+ * and the pitch, with load transfer the adhesion limits at the start, and
+ * with @adv the advice file and the table of its stretches. */
 void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
 			const struct ts_train *train, const struct ts_sim_opts *opts,
-			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn);
+			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn,
+			const struct ts_advice_plan *adv);
 
 /* ---- a timetable (`trainsim timetable`) ---- */
 
 /** The JSON object of `trainsim timetable --json` (and its summary.json)
- * for check @c of timetable @tt over @route by @train: "sections" (with
- * the eco keys when @c was checked with eco, the supplement keys when @tt
- * requires one), "totals" and "stops" with their clock times. */
+ * for check @c of timetable @tt over @route by @train: "energy_input_is",
+ * "sections" (with the eco keys when @c was checked with eco: the figures
+ * of the eco drive and its baselines, null with a "..._why" sentence where
+ * a baseline found no drive on time, and the eco drive's "advice"; the
+ * supplement keys when @tt requires one), "totals" (a baseline's energy
+ * null where a section's is) and "stops" with their clock times. */
 void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
 
 /** The text of `trainsim timetable`: one line per section (flagged
- * INFEASIBLE with the seconds it lacks, or short of its supplement), the
- * totals, and the clock times at every stop. */
+ * INFEASIBLE with the seconds it lacks, or short of its supplement; a
+ * baseline without a drive on time "-", with a note saying why), the
+ * totals, the clock times at every stop, and with eco the table of the
+ * driver advice of every section. */
 void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
@@ -189,5 +200,18 @@ void ts_report_text_warnings(struct ts_buf *b, int width, int n,
  * energy_kwh (cumulative input energy).
  */
 void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r);
+
+/**
+ * The driver advice of the @nsections sections of @route driven as
+ * @drives (one per section; e.g. a timetable check's eco drives) as CSV
+ * (`timetable --eco --advice-csv`, advice.csv of an --out set): the header
+ * section,from_m,to_m,action,speed_kmh, then one row per stretch
+ * (ts_advice_of_drive; section from 1; speed 0: the ceiling of a power or
+ * hold stretch, none given for a coast); a section whose drive is no
+ * advice has a # comment line instead, which says so.  ts_advice_load
+ * reads it back.
+ */
+void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *route,
+			  const struct ts_drive *drives, size_t nsections);
 
 #endif

@@ -75,7 +75,7 @@ static void test_run_json(const struct ts_train *t)
 	hand_run(&rt, stops, &r, sr, &sec);
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_run_json(&b, &rt, t, &so, &r, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
 	/* escaping: \" and \\ as such, a control character as \u00XX */
 	CHECK_HOLDS(&b, "\"route\": \"line \\\"A\\\\B\\\"\\u000a2\",");
 	CHECK_HOLDS(&b, "\"train\": \"el18\",");
@@ -104,7 +104,7 @@ static void test_run_json(const struct ts_train *t)
 	/* the minimum-speed rule adds its keys: 25 m/s = 90 km/h */
 	so.min_speed_mps = 25;
 	r.min_speed_in_force_m = 500;
-	ts_report_run_json(&b, &rt, t, &so, &r, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
 	CHECK_HOLDS(&b, "\"min_speed_kmh\": 90,");
 	CHECK_HOLDS(&b, "\"min_speed_in_force_km\": 0.5,");
 	ts_buf_release(&b);
@@ -112,7 +112,7 @@ static void test_run_json(const struct ts_train *t)
 	/* --dynamics without a suspended vehicle: modes and stretches, no pitch */
 	struct ts_stretch x = {"sleeper passing 0.60 m x1", "ballast resonance", 100, 300, 12.5};
 	struct ts_run_dynamics dyn = {NULL, NULL, NULL, 0, NULL, 1, &x};
-	ts_report_run_json(&b, &rt, t, &so, &r, &dyn);
+	ts_report_run_json(&b, &rt, t, &so, &r, &dyn, NULL);
 	CHECK_HOLDS(&b, "\"dynamics\": {\n    \"modes\": [],");
 	CHECK_HOLDS(&b, "\"target\": \"ballast resonance\",\n        \"from_m\": 100,");
 	CHECK_HOLDS(&b, "\"duration_s\": 12.5");
@@ -130,7 +130,7 @@ static void test_run_text(const struct ts_train *t)
 	hand_run(&rt, stops, &r, sr, &sec);
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_run_text(&b, &rt, t, &so, &r, NULL);
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
 	/* 130 s = 0:02:10 */
 	CHECK_HOLDS(&b, "run time       0:02:10 (130.0 s), moving 100.0 s\n");
 	CHECK_HOLDS(&b, "distance       1.000 km\n");
