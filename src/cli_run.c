@@ -1,7 +1,8 @@
 /* cli_run.c - `trainsim run`: the technical minimum running time and the
- * energy of a train over a route; text summary, JSON, driving-course CSV,
- * run-profile pictures. */
+ * energy of a train over a route, or its run driven by driver advice;
+ * text summary, JSON, driving-course CSV, run-profile pictures. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -10,16 +11,18 @@ static const char usage[] =
 	"Usage: trainsim run --route FILE --train SPEC [--adhesion A]\n"
 	"                    [--mass-model strip|point] [--rtol R] [--load-transfer]\n"
 	"                    [--dynamics [--vehicle ID] [--wavelength L]...] [--json]\n"
-	"                    [--csv FILE] [--out DIR] [--plot FILE]...\n"
+	"                    [--csv FILE] [--out DIR] [--plot FILE]... [--advice FILE]\n"
 	"The technical minimum running time of train SPEC from the first stop of\n"
-	"route FILE to its last, stopping at every stop, and the energy it takes.\n"
+	"route FILE to its last, stopping at every stop, and the energy it takes;\n"
+	"with --advice, the run driven as a driver told so drives it.\n"
 	"Every option acts on the run; --vehicle and --wavelength need --dynamics.\n"
 	"--curve-model and --exact-gradient act on the route's curves and gradients\n"
 	"(on a straight or level route they change nothing); --min-speed and\n"
 	"--min-start-acceleration are checks: a run that meets them is the same run.\n"
 	"\n";
 
-/* the options, apart: one string would be longer than C99 compilers must take */
+/* the options, apart and in two: one string would be longer than C99
+ * compilers must take */
 static const char usage_options[] =
 	"  --route FILE          route file (routes/*.yaml)\n"
 	"  --train SPEC          vehicles from the stock: 'el18 + 10*wagon_4x18t' (a term\n"
@@ -61,7 +64,18 @@ static const char usage_options[] =
 	"  --min-start-acceleration A   every start from rest must leave this acceleration\n"
 	"                        over the starting resistance, gradient and curve (m/s2;\n"
 	"                        default 0.01 for a train with a wagon, else 0.02; 0: the\n"
-	"                        physics alone)\n"
+	"                        physics alone)\n";
+
+static const char usage_outputs[] =
+	"  --advice FILE         drive each section by the driver advice of FILE (the CSV\n"
+	"                        of `trainsim timetable --eco --advice-csv`, or the JSON\n"
+	"                        of `timetable --eco --json` or `run --advice --json`):\n"
+	"                        power up to a speed and hold it, hold, coast, or brake\n"
+	"                        electrically down to a speed, always within the ceiling\n"
+	"                        and braking for lower limits and stops; a section\n"
+	"                        without advice at full effort; every section's time and\n"
+	"                        energy as for the minimum-time run, and the advice with\n"
+	"                        them; with --plot a strip under the speed shows it\n"
 	"  --json                the summary as one JSON object on stdout\n"
 	"  --csv FILE            the driving course, one row per integrator point and event\n"
 	"  --out DIR             write summary.json, course.csv and the pictures with\n"
@@ -75,14 +89,14 @@ static const char usage_options[] =
 
 enum { OPT_ROUTE = OPT_CMD_BASE, OPT_MASS_MODEL, OPT_RTOL, OPT_CSV, OPT_OUT, OPT_MIN_SPEED,
        OPT_PLOT, OPT_DYNAMICS, OPT_WAVELENGTH, OPT_LOAD_TRANSFER, OPT_VEHICLE,
-       OPT_MIN_START_ACCEL };
+       OPT_MIN_START_ACCEL, OPT_ADVICE };
 
 #define MAX_STRETCHES 512
 
 struct args {
 	struct cli_common c;
 	struct ts_sim_opts so;
-	const char *route, *csv, *outdir, *vehicle;
+	const char *route, *csv, *outdir, *vehicle, *advice;
 	const char *plots[CLI_MAX_PLOTS];
 	int nplots, dynamics;
 	size_t nwl;
@@ -120,6 +134,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"wavelength", required_argument, NULL, OPT_WAVELENGTH},
 		{"load-transfer", no_argument, NULL, OPT_LOAD_TRANSFER},
 		{"vehicle", required_argument, NULL, OPT_VEHICLE},
+		{"advice", required_argument, NULL, OPT_ADVICE},
 		{NULL, 0, NULL, 0}};
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -166,6 +181,9 @@ static int parse(int argc, char **argv, struct args *a)
 		case OPT_VEHICLE:
 			a->vehicle = optarg;
 			break;
+		case OPT_ADVICE:
+			a->advice = optarg;
+			break;
 		case OPT_WAVELENGTH:
 			if (a->nwl == 8)
 				return cli_usage("run", "at most 8 --wavelength values");
@@ -185,6 +203,7 @@ static int parse(int argc, char **argv, struct args *a)
 	if (a->c.help) {
 		fputs(usage, stdout);
 		fputs(usage_options, stdout);
+		fputs(usage_outputs, stdout);
 		return 0;
 	}
 	if (optind < argc)
@@ -255,20 +274,47 @@ static enum ts_status dynamics(struct args *a, const struct ts_train *t,
 	return TS_OK;
 }
 
-/* the run profile with the resonance stretches as bands under the speed */
+/* the run profile with the resonance stretches as bands under the speed,
+ * and the advice the run was driven by as a strip under it */
 struct profile {
 	const struct ts_route *rt;
 	const struct ts_train *t;
 	const struct ts_sim_result *res;
 	size_t nbands;
 	struct ts_plot_band bands[MAX_STRETCHES];
+	size_t nadvice;
+	struct ts_advice *advice;
 };
 
 static enum ts_status draw_profile(const char *path, const void *arg, struct ts_err *e)
 {
 	const struct profile *p = arg;
-	return ts_plot_profile_bands(path, p->rt, p->t, p->res, p->bands, p->nbands, NULL,
-				     cli_tmps(), e);
+	return ts_plot_profile_advice(path, p->rt, p->t, p->res, p->bands, p->nbands, p->advice,
+				      p->nadvice, NULL, cli_tmps(), e);
+}
+
+/* The stretches of every section of @adv as the reports show them (a
+ * section without advice as one power stretch) into p->advice; 0 or
+ * EXIT_INPUT out of memory */
+static int flat_advice(const struct ts_advice_plan *adv, const struct ts_route *rt,
+		       struct profile *p)
+{
+	p->advice = malloc((adv->nstretches + adv->nsections) * sizeof *p->advice);
+	if (!p->advice) {
+		struct ts_err e;
+		ts_err_init(&e);
+		ts_err_set(&e, TS_ERR_NOMEM, "out of memory for the advice to draw");
+		return cli_fail(&e);
+	}
+	for (size_t i = 0; i < adv->nsections; i++) {
+		struct ts_advice one;
+		const struct ts_advice *s;
+		size_t n = ts_advice_of_drive(&adv->drives[i], rt->stops[i].at_m,
+					      rt->stops[i + 1].at_m, &one, &s);
+		for (size_t k = 0; k < n; k++)
+			p->advice[p->nadvice++] = s[k];
+	}
+	return 0;
 }
 
 /* The files of a run: summary.json and course.csv in the set of --out,
@@ -276,13 +322,17 @@ static enum ts_status draw_profile(const char *path, const void *arg, struct ts_
 static int write_files(struct args *a, struct ts_outdir **od, const struct ts_buf *sum,
 		       const struct ts_buf *course, const struct ts_route *rt,
 		       const struct ts_train *t, const struct ts_sim_result *res,
-		       const struct dyn_report *d)
+		       const struct dyn_report *d, const struct ts_advice_plan *adv)
 {
-	struct profile p;
+	static struct profile p;
 	p.rt = rt;
 	p.t = t;
 	p.res = res;
 	p.nbands = 0;
+	p.nadvice = 0;
+	p.advice = NULL;
+	if (adv && a->nplots && flat_advice(adv, rt, &p))
+		return EXIT_INPUT;
 	for (size_t k = 0; k < d->view.nstretches; k++) {
 		p.bands[p.nbands].from_m = d->stretch[k].from_m;
 		p.bands[p.nbands].to_m = d->stretch[k].to_m;
@@ -297,7 +347,10 @@ static int write_files(struct args *a, struct ts_outdir **od, const struct ts_bu
 	if (a->csv)
 		outs[n++] = (struct cli_output){a->csv, 0, course};
 	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
-	return cli_write_outputs(od, outs, n, draw_profile, &p);
+	int rc = cli_write_outputs(od, outs, n, draw_profile, &p);
+	free(p.advice);
+	p.advice = NULL;
+	return rc;
 }
 
 int cmd_run(int argc, char **argv)
@@ -312,19 +365,22 @@ int cmd_run(int argc, char **argv)
 	struct ts_stock *stock = NULL;
 	struct ts_train *t = NULL;
 	struct ts_sim *sim = NULL;
+	struct ts_advice_plan *adv = NULL;
 	struct ts_sim_result res;
 	memset(&res, 0, sizeof res);
 	struct ts_buf sum = TS_BUF_INIT, course = TS_BUF_INIT, text = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
 	static struct dyn_report dyn;
 	memset(&dyn, 0, sizeof dyn);
-	if (ts_route_load(a.route, &rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
+	if (ts_route_load(a.route, &rt, &e) || (a.advice && ts_advice_load(a.advice, rt, &adv, &e)) ||
+	    !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build(stock, a.c.train_spec, &t, &e) ||
 	    (a.so.phys.load_transfer && ts_pitch_check_load_transfer(t, &e)) ||
 	    (a.dynamics && pick_vehicle(&a, t, &dyn, &e)) ||
 	    /* --out waits here for another run writing DIR, and stages the set */
 	    (a.outdir && ts_outdir_begin(a.outdir, cli_tmps(), &od, &e)) ||
-	    ts_sim_new(rt, t, &a.so, &sim, &e) || ts_sim_run(sim, &res, &e) ||
+	    ts_sim_new(rt, t, &a.so, &sim, &e) ||
+	    (adv ? ts_sim_run_drive(sim, adv->drives, &res, &e) : ts_sim_run(sim, &res, &e)) ||
 	    (a.dynamics && dynamics(&a, t, &res, &dyn, &e))) {
 		if (!e.status)
 			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
@@ -332,14 +388,14 @@ int cmd_run(int argc, char **argv)
 		goto done;
 	}
 	const struct ts_run_dynamics *view = a.dynamics ? &dyn.view : NULL;
-	ts_report_run_json(&sum, rt, t, &a.so, &res, view, NULL);
+	ts_report_run_json(&sum, rt, t, &a.so, &res, view, adv);
 	if (a.so.record)
 		ts_report_course_csv(&course, &res);
-	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn);
+	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn, adv);
 	if (!rc && a.c.json) {
 		rc = cli_stdout(&sum);
 	} else if (!rc) {
-		ts_report_run_text(&text, rt, t, &a.so, &res, view, NULL);
+		ts_report_run_text(&text, rt, t, &a.so, &res, view, adv);
 		rc = cli_stdout(&text);
 	}
 done:
@@ -353,6 +409,7 @@ done:
 	ts_sim_free(sim);
 	ts_train_free(t);
 	ts_stock_free(stock);
+	ts_advice_free(adv);
 	ts_route_free(rt);
 	return rc;
 }

@@ -7,8 +7,8 @@
 #include "cli.h"
 
 static const char usage[] =
-	"Usage: trainsim timetable FILE [--eco] [--json] [--csv FILE] [--out DIR]\n"
-	"                          [--plot FILE]...\n"
+	"Usage: trainsim timetable FILE [--eco [--advice-csv FILE]] [--json] [--csv FILE]\n"
+	"                          [--out DIR] [--plot FILE]...\n"
 	"Check a timetable (timetables/*.yaml) section by section against the\n"
 	"technical minimum running time of its train on its route: scheduled and\n"
 	"minimum time, slack, energy; a section scheduled faster than the train can\n"
@@ -19,7 +19,11 @@ static const char usage[] =
 	"  --eco                 drive each section with slack for the least energy while\n"
 	"                        arriving on time (cruise and coasting found by NLopt), and\n"
 	"                        show two simpler ways beside it: all speeds scaled down\n"
-	"                        (linear) and cruise-then-coast (mareco)\n"
+	"                        (linear) and cruise-then-coast (mareco); the text ends\n"
+	"                        with each section's driver advice (stretches of power,\n"
+	"                        hold, coast or brake), the JSON gives it as \"advice\"\n"
+	"  --advice-csv FILE     with --eco, the driver advice as CSV (section, from_m,\n"
+	"                        to_m, action, speed_kmh), for `trainsim run --advice`\n"
 	"  --stock DIR, --adhesion A, --tractive-effort F, --gravity G, --curve-model M,\n"
 	"  --exact-gradient, --mass-model M, --rtol R, --min-start-acceleration A\n"
 	"                        as for `trainsim run` (every start from rest at a stop\n"
@@ -27,9 +31,9 @@ static const char usage[] =
 	"                        train with a wagon, else 0.02; 0: the physics alone)\n"
 	"  --json                one JSON object on stdout\n"
 	"  --csv FILE            the driven course (columns as `trainsim run --csv`)\n"
-	"  --out DIR             write summary.json, course.csv and the pictures with\n"
-	"                        relative names into DIR as one set, which replaces what\n"
-	"                        DIR held only when it is whole\n"
+	"  --out DIR             write summary.json, course.csv (with --eco advice.csv)\n"
+	"                        and the pictures with relative names into DIR as one set,\n"
+	"                        which replaces what DIR held only when it is whole\n"
 	"  --plot FILE           draw the time-distance graph (distance down the side, time\n"
 	"                        across): the scheduled times, the minimum-time run and\n"
 	"                        with --eco the eco run, as FILE.svg, FILE.png or FILE.pdf\n"
@@ -37,12 +41,12 @@ static const char usage[] =
 	"                        a relative FILE goes into DIR\n";
 
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
-       OPT_MIN_START_ACCEL };
+       OPT_MIN_START_ACCEL, OPT_ADVICE_CSV };
 
 struct args {
 	struct cli_common c;
 	struct ts_tt_check_opts co;
-	const char *file, *csv, *outdir;
+	const char *file, *csv, *outdir, *advice_csv;
 	const char *plots[CLI_MAX_PLOTS];
 	int nplots;
 };
@@ -60,6 +64,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"rtol", required_argument, NULL, OPT_RTOL},
 		{"min-start-acceleration", required_argument, NULL, OPT_MIN_START_ACCEL},
 		{"plot", required_argument, NULL, OPT_PLOT},
+		{"advice-csv", required_argument, NULL, OPT_ADVICE_CSV},
 		{NULL, 0, NULL, 0}};
 	struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -80,6 +85,9 @@ static int parse(int argc, char **argv, struct args *a)
 			break;
 		case OPT_OUT:
 			a->outdir = optarg;
+			break;
+		case OPT_ADVICE_CSV:
+			a->advice_csv = optarg;
 			break;
 		case OPT_MIN_START_ACCEL:
 			if (cli_min_start_accel("timetable", optarg, &so->min_start_accel_mps2))
@@ -111,6 +119,8 @@ static int parse(int argc, char **argv, struct args *a)
 		return cli_usage("timetable", "unexpected argument '%s'", argv[optind + 1]);
 	if (a->c.train_spec)
 		return cli_usage("timetable", "the train comes from the timetable file, not --train");
+	if (a->advice_csv && !a->co.eco)
+		return cli_usage("timetable", "--advice-csv needs --eco");
 	a->file = argv[optind];
 	so->phys = a->c.phys;
 	/* the driven course for the files; for pictures with --eco also the
@@ -137,19 +147,23 @@ static enum ts_status draw_graph(const char *path, const void *arg, struct ts_er
 				 c->eco ? &c->driven : NULL, NULL, cli_tmps(), e);
 }
 
-/* The files of a check: course.csv and summary.json in the set of --out,
- * --csv, and the pictures */
+/* The files of a check: course.csv, summary.json and with --eco
+ * advice.csv in the set of --out, --csv, --advice-csv, and the pictures */
 static int write_files(const struct args *a, struct ts_outdir **od, const struct ts_buf *course,
-		       const struct ts_buf *js, const struct graph *g)
+		       const struct ts_buf *js, const struct ts_buf *advice, const struct graph *g)
 {
 	struct cli_output outs[CLI_MAX_OUTPUTS];
 	size_t n = 0;
 	if (*od) {
 		outs[n++] = (struct cli_output){"course.csv", 1, course};
 		outs[n++] = (struct cli_output){"summary.json", 1, js};
+		if (a->co.eco)
+			outs[n++] = (struct cli_output){"advice.csv", 1, advice};
 	}
 	if (a->csv)
 		outs[n++] = (struct cli_output){a->csv, 0, course};
+	if (a->advice_csv)
+		outs[n++] = (struct cli_output){a->advice_csv, 0, advice};
 	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
 	return cli_write_outputs(od, outs, n, draw_graph, g);
 }
@@ -169,7 +183,7 @@ int cmd_timetable(int argc, char **argv)
 	struct ts_sim *sim = NULL;
 	struct ts_tt_check chk;
 	memset(&chk, 0, sizeof chk);
-	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT;
+	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
 	if (ts_timetable_load(a.file, &tt, &e) || ts_route_load(tt->route, &rt, &e) ||
 	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
@@ -185,11 +199,13 @@ int cmd_timetable(int argc, char **argv)
 	}
 	if (a.co.record)
 		ts_report_course_csv(&course, &chk.driven);
+	if (a.co.eco)
+		ts_report_advice_csv(&advice, rt, chk.drives, chk.nsections);
 	ts_report_timetable_json(&js, tt, rt, t, &chk);
 	if (!a.c.json)
 		ts_report_timetable_text(&out, tt, rt, t, &chk);
 	struct graph g = {tt, rt, t, &chk};
-	rc = write_files(&a, &od, &course, &js, &g);
+	rc = write_files(&a, &od, &course, &js, &advice, &g);
 	if (!rc)
 		rc = cli_stdout(a.c.json ? &js : &out);
 done:
@@ -199,6 +215,7 @@ done:
 	ts_buf_release(&out);
 	ts_buf_release(&js);
 	ts_buf_release(&course);
+	ts_buf_release(&advice);
 	ts_timetable_check_release(&chk);
 	ts_sim_free(sim);
 	ts_train_free(t);

@@ -338,6 +338,10 @@ static void swatch(cairo_t *cr, const struct ts_pk_legend_entry *en, double x, d
 		cairo_rectangle(cr, x, y - half, sw, 2 * half);
 		cairo_fill(cr);
 		break;
+	case PK_SWATCH_BOX:
+		cairo_rectangle(cr, x, y - half, sw, 2 * half);
+		cairo_fill(cr);
+		break;
 	case PK_SWATCH_CROSS:
 		ts_pk_cross(cr, x + sw / 2, y, LEGEND_MARKER_PX, LEGEND_CROSS_LINE_PX);
 		break;

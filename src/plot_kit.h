@@ -130,6 +130,7 @@ enum ts_pk_swatch {
 	PK_SWATCH_DASHED,   /* the same dashed */
 	PK_SWATCH_CIRCLE,   /* a circle marker */
 	PK_SWATCH_BAND,     /* a translucent box (TS_PLOT_BAND_ALPHA) */
+	PK_SWATCH_BOX,      /* a box in the entry's colour */
 	PK_SWATCH_CROSS     /* a cross marker */
 };
 

@@ -1,6 +1,7 @@
 /* plot_profile.c - the run profile: speed over position coloured by
  * regime under the speed ceiling the run used, the stops, translucent bands
- * (resonance stretches), and below it the gradients, curves and energy. */
+ * (resonance stretches), the driver advice as a strip under it, and below
+ * it the gradients, curves and energy. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -19,6 +20,8 @@
 #define RIGHT_MARGIN_PX 24      /* from the panels' right edge to the picture's */
 #define SPEED_TOP_PX 92         /* room above for the title and the stop names */
 #define SPEED_BOTTOM_PX 472
+#define ADVICE_TOP_PX 479       /* the advice strip, in the gap below the speed's ticks */
+#define ADVICE_BOTTOM_PX 489
 #define GRADIENT_TOP_PX 492
 #define GRADIENT_BOTTOM_PX 612
 #define CURVE_TOP_PX 620
@@ -35,10 +38,12 @@
  * second legend row with bands), and its height without any speed */
 #define SPEED_HEADROOM 1.22
 #define SPEED_HEADROOM_BANDS 1.38
+#define SPEED_HEADROOM_THREE 1.54 /* three legend rows: regimes, bands, advice */
 #define SPEED_NONE_KMH 100
 #define CEILING_LINE_PX 1.6
 #define BAND_MIN_PX 1           /* a band at least this wide */
-#define BAND_LEGEND_DY_PX 35    /* the bands' legend row below the regimes' */
+#define BAND_LEGEND_DY_PX 35    /* the bands' legend row below the regimes', the
+				   advice's below the last */
 /* stops: dashed lines through the panels, a mark above the speed panel
  * and the name above it, on a second row where names would touch */
 #define STOP_MARK_HALF_PX 4     /* half the mark's width */
@@ -84,6 +89,8 @@ struct profile_ctx {
 	size_t nbands;
 	size_t nlabels;                 /* distinct labels, in order of first appearance */
 	const char *labels[TS_PLOT_MAX_BAND_LABELS];
+	const struct ts_advice *advice;
+	size_t nadvice;
 };
 
 static size_t band_label(const struct profile_ctx *c, const char *label)
@@ -189,7 +196,9 @@ static void speed_scale(const struct profile_ctx *c, struct ts_pk_axes *sp, doub
 	vtop *= 3.6;
 	if (!(vtop > 0))
 		vtop = SPEED_NONE_KMH;
-	double room = c->nlabels ? SPEED_HEADROOM_BANDS : SPEED_HEADROOM;
+	int rows = 1 + (c->nlabels > 0) + (c->nadvice > 0);
+	double room = rows == 1 ? SPEED_HEADROOM : rows == 2 ? SPEED_HEADROOM_BANDS
+							     : SPEED_HEADROOM_THREE;
 	*step = ts_pk_nice_step(vtop * room, SPEED_TICKS);
 	sp->ymax = ceil(vtop * room / *step) * *step;
 }
@@ -256,15 +265,61 @@ static void speed_legends(cairo_t *cr, const struct ts_pk_axes *sp, const struct
 		{"speed ceiling (limits under the whole train, train maximum)", TS_PLOT_RGB_CEILING,
 		 CEILING_LINE_PX, PK_SWATCH_LINE}};
 	ts_pk_legend(cr, sp, sl, sizeof sl / sizeof sl[0], 1, 0);
-	if (!c->nlabels)
-		return;
-	static const unsigned pal[TS_PLOT_MAX_BAND_LABELS] = TS_PLOT_RGB_BANDS;
-	struct ts_pk_legend_entry bl[TS_PLOT_MAX_BAND_LABELS];
-	for (size_t k = 0; k < c->nlabels; k++)
-		bl[k] = (struct ts_pk_legend_entry){c->labels[k], pal[k], 0, PK_SWATCH_BAND};
 	struct ts_pk_axes below = *sp;
-	below.y0 += BAND_LEGEND_DY_PX;
-	ts_pk_legend(cr, &below, bl, c->nlabels, 1, 0);
+	if (c->nlabels) {
+		static const unsigned pal[TS_PLOT_MAX_BAND_LABELS] = TS_PLOT_RGB_BANDS;
+		struct ts_pk_legend_entry bl[TS_PLOT_MAX_BAND_LABELS];
+		for (size_t k = 0; k < c->nlabels; k++)
+			bl[k] = (struct ts_pk_legend_entry){c->labels[k], pal[k], 0, PK_SWATCH_BAND};
+		below.y0 += BAND_LEGEND_DY_PX;
+		ts_pk_legend(cr, &below, bl, c->nlabels, 1, 0);
+	}
+	if (c->nadvice) {
+		static const struct ts_pk_legend_entry al[] = {
+			{"advice (strip below): power", TS_PLOT_RGB_ADVICE_POWER, 0, PK_SWATCH_BOX},
+			{"hold", TS_PLOT_RGB_ADVICE_HOLD, 0, PK_SWATCH_BOX},
+			{"coast", TS_PLOT_RGB_ADVICE_COAST, 0, PK_SWATCH_BOX},
+			{"brake", TS_PLOT_RGB_ADVICE_BRAKE, 0, PK_SWATCH_BOX}};
+		below.y0 += BAND_LEGEND_DY_PX;
+		ts_pk_legend(cr, &below, al, sizeof al / sizeof al[0], 1, 0);
+	}
+}
+
+static unsigned action_colour(enum ts_action a)
+{
+	switch (a) {
+	case TS_ACT_POWER:
+		return TS_PLOT_RGB_ADVICE_POWER;
+	case TS_ACT_HOLD:
+		return TS_PLOT_RGB_ADVICE_HOLD;
+	case TS_ACT_COAST:
+		return TS_PLOT_RGB_ADVICE_COAST;
+	default:
+		return TS_PLOT_RGB_ADVICE_BRAKE;
+	}
+}
+
+/* The advice strip: each stretch a box in its action's colour (at least
+ * BAND_MIN_PX wide), nothing where no advice is given, the stops' lines
+ * through it and a frame. */
+static void advice_strip(cairo_t *cr, const struct ts_pk_axes *st, const struct profile_ctx *c)
+{
+	ts_pk_clip_to(cr, st);
+	for (size_t k = 0; k < c->nadvice; k++) {
+		const struct ts_advice *a = &c->advice[k];
+		double xa = ts_pk_ax_x(st, a->from_m / 1000), xb = ts_pk_ax_x(st, a->to_m / 1000);
+		if (xb - xa < BAND_MIN_PX) {
+			double m = (xa + xb) / 2;
+			xa = m - BAND_MIN_PX / 2.0;
+			xb = m + BAND_MIN_PX / 2.0;
+		}
+		ts_pk_rgb(cr, action_colour(a->action));
+		cairo_rectangle(cr, xa, st->y0, xb - xa, st->y1 - st->y0);
+		cairo_fill(cr);
+	}
+	cairo_restore(cr);
+	stop_lines(cr, st, c->rt);
+	ts_pk_frame(cr, st);
 }
 
 /* Stop marks and names above the speed panel, the names on a second row
@@ -488,6 +543,12 @@ static void draw_profile(cairo_t *cr, const void *vctx, struct ts_plot_layout *l
 	ts_pk_area_of(&gr, &lay->area[1]);
 	ts_pk_area_of(&cu, &lay->area[2]);
 	ts_pk_area_of(&en, &lay->area[3]);
+	if (c->nadvice) {
+		struct ts_pk_axes st = {L, ADVICE_TOP_PX, R, ADVICE_BOTTOM_PX, 0, len_km, 0, 1, 0};
+		advice_strip(cr, &st, c);
+		lay->nareas = 5;
+		ts_pk_area_of(&st, &lay->area[4]);
+	}
 }
 
 enum ts_status ts_plot_profile(const char *path, const struct ts_route *route,
@@ -504,10 +565,28 @@ enum ts_status ts_plot_profile_bands(const char *path, const struct ts_route *ro
 				     struct ts_plot_layout *layout, struct ts_tmp_table *tmps,
 				     struct ts_err *e)
 {
+	return ts_plot_profile_advice(path, route, train, res, bands, nbands, NULL, 0, layout, tmps,
+				      e);
+}
+
+enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *route,
+				      const struct ts_train *train, const struct ts_sim_result *res,
+				      const struct ts_plot_band *bands, size_t nbands,
+				      const struct ts_advice *advice, size_t nadvice,
+				      struct ts_plot_layout *layout, struct ts_tmp_table *tmps,
+				      struct ts_err *e)
+{
 	struct profile_ctx c;
 	memset(&c, 0, sizeof c);
 	c.bands = bands;
 	c.nbands = nbands;
+	c.advice = advice;
+	c.nadvice = nadvice;
+	for (size_t i = 0; i < nadvice; i++)
+		if (!isfinite(advice[i].from_m) || !isfinite(advice[i].to_m) ||
+		    !(advice[i].from_m <= advice[i].to_m) || (unsigned)advice[i].action > TS_ACT_BRAKE)
+			return ts_err_set(e, TS_ERR_INPUT, "%s: advice stretch %zu has no finite ends "
+							   "in order or no known action", path, i);
 	for (size_t i = 0; i < nbands; i++) {
 		if (!bands[i].label || !isfinite(bands[i].from_m) || !isfinite(bands[i].to_m))
 			return ts_err_set(e, TS_ERR_INPUT,

@@ -38,6 +38,12 @@ enum ts_plot_format ts_plot_format_of(const char *path);
 #define TS_PLOT_RGB_BRAKE 0xff8c0a     /* profile: braking */
 #define TS_PLOT_RGB_CEILING 0x37474f   /* profile: the speed ceiling */
 #define TS_PLOT_RGB_ENERGY 0x7b3fa0    /* profile: cumulative input energy */
+/* profile: the advice strip, each action in the colour of the regime it
+ * asks for (so the strip and the speed under it read alike) */
+#define TS_PLOT_RGB_ADVICE_POWER TS_PLOT_RGB_ACCEL
+#define TS_PLOT_RGB_ADVICE_HOLD TS_PLOT_RGB_HOLD
+#define TS_PLOT_RGB_ADVICE_COAST TS_PLOT_RGB_COAST
+#define TS_PLOT_RGB_ADVICE_BRAKE TS_PLOT_RGB_BRAKE
 #define TS_PLOT_RGB_SCHEDULE 0x283593  /* timetable: scheduled times */
 #define TS_PLOT_RGB_MINIMUM 0xd62728   /* timetable: the minimum-time run */
 #define TS_PLOT_RGB_ECO 0x2ca02c       /* timetable: the eco run */
@@ -51,13 +57,13 @@ struct ts_plot_area {
 
 /**
  * Where a picture put things: its size and the data area of each panel
- * (profile: 0 speed, 1 gradients, 2 curves, 3 energy; timetable and effort
- * diagram: 0 the graph).
+ * (profile: 0 speed, 1 gradients, 2 curves, 3 energy, and with advice 4
+ * the advice strip; timetable and effort diagram: 0 the graph).
  */
 struct ts_plot_layout {
 	int width_px, height_px;
 	size_t nareas;
-	struct ts_plot_area area[4];
+	struct ts_plot_area area[5];
 };
 
 /*
@@ -112,6 +118,22 @@ enum ts_status ts_plot_profile_bands(const char *path, const struct ts_route *ro
 				     const struct ts_plot_band *bands, size_t nbands,
 				     struct ts_plot_layout *layout, struct ts_tmp_table *tmps,
 				     struct ts_err *e);
+
+/**
+ * The run profile as ts_plot_profile_bands, for a run driven by driver
+ * advice: the @nadvice stretches @advice (positions along the route;
+ * borrowed) drawn as a strip under the speed panel, each in the colour of
+ * its action (TS_PLOT_RGB_ADVICE_*), with a legend row "advice" in the
+ * speed panel; the strip is the layout's area 4.  A stretch without finite
+ * ends in order or without a known action is TS_ERR_INPUT.  With no advice
+ * the picture is ts_plot_profile_bands's, byte for byte.
+ */
+enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *route,
+				      const struct ts_train *train, const struct ts_sim_result *res,
+				      const struct ts_plot_band *bands, size_t nbands,
+				      const struct ts_advice *advice, size_t nadvice,
+				      struct ts_plot_layout *layout, struct ts_tmp_table *tmps,
+				      struct ts_err *e);
 
 /**
  * The time-distance graph of timetable @tt (bound to @route): distance
