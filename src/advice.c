@@ -215,7 +215,8 @@ static enum ts_status read_csv(struct reader *r, char *buf)
 	return TS_OK;
 }
 
-/* ---- the JSON of a timetable or a run ---- */
+/* ---- the JSON of a timetable or a run (a file whose first character is
+ * '{' or '[') ---- */
 
 static const char *kind_name(enum ts_ykind k)
 {
@@ -388,7 +389,7 @@ enum ts_status ts_advice_load(const char *path, const struct ts_route *route,
 		c++;
 	if (!r.count) {
 		st = ts_err_set(e, TS_ERR_NOMEM, "out of memory for the advice");
-	} else if (*c == '{') {
+	} else if (*c == '{' || *c == '[') {
 		struct ts_ydoc *d = NULL;
 		if (!(st = ts_ydoc_parse(path, buf, len, &d, e)))
 			st = read_json(&r, d);

@@ -199,9 +199,10 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 		      r->distance_m >= TS_RES_LENGTH_M ? kwh(r->energy_input_J) / (r->distance_m / 1000)
 							 : 0);
 	if (adv)
-		ts_buf_printf(b, "advice         %s: %zu stretch%s in %zu of %zu sections, the "
-				 "others at full effort\n", adv->file, adv->nstretches,
-			      adv->nstretches == 1 ? "" : "es", adv->nadvised, adv->nsections);
+		ts_buf_printf(b, "advice         %s: %zu stretch%s in %zu of %zu sections%s\n",
+			      adv->file, adv->nstretches, adv->nstretches == 1 ? "" : "es",
+			      adv->nadvised, adv->nsections,
+			      adv->nadvised < adv->nsections ? " (the others at full effort)" : "");
 	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
 	text_stops(b, r);
 	if (dyn)

@@ -40,7 +40,7 @@ struct ts_advice_plan {
  * also taken) or a JSON object with "sections", each with its "advice"
  * list of {from_m, to_m, action, speed_kmh} (the JSON of `timetable --eco
  * --json` and of `run --advice --json`), chosen by the file's first
- * character ('{': JSON).  docs/FORMATS.md gives both.  A file that breaks
+ * character other than a blank ('{' or '[': JSON).  docs/FORMATS.md gives both.  A file that breaks
  * a rule is TS_ERR_SYNTAX or TS_ERR_INPUT with "FILE:LINE:COL: what is
  * wrong (expected ...)" in @e; *@out is then NULL.
  */
