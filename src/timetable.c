@@ -21,6 +21,12 @@ void ts_timetable_free(struct ts_timetable *t)
 
 void ts_clock(char *buf, size_t n, double s)
 {
+	/* no time (the arrival at the first stop, the departure from the
+	 * last): an empty text, without rounding NaN (an invalid operation) */
+	if (!isfinite(s)) {
+		snprintf(buf, n, "%s", "");
+		return;
+	}
 	long t = lround(s);
 	snprintf(buf, n, "%02ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
 }

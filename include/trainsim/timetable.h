@@ -42,7 +42,8 @@ void ts_timetable_free(struct ts_timetable *t);
 enum ts_status ts_timetable_bind(struct ts_timetable *t, const struct ts_route *route,
 				 struct ts_err *e);
 
-/** Format seconds since midnight as hh:mm:ss (rounded to the second). */
+/** Format seconds since midnight as hh:mm:ss (rounded to the second); no
+ * time (NaN) as the empty text. */
 void ts_clock(char *buf, size_t n, double s);
 
 /* ---- the check (timetable_check.c) ---- */

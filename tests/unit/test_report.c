@@ -270,6 +270,115 @@ static void test_timetable(const struct ts_train *t)
 	rmdir(dir);
 }
 
+/* A check with eco made by hand over hand_run's route (A at 0, B at 1 km),
+ * one section: the optimal drive wins with two stretches of advice, the
+ * mareco baseline found none on time (NAN and its reason); energies in
+ * round J (1 kWh = 3.6e6 J) */
+static void test_timetable_eco_hand(const struct ts_train *t)
+{
+	struct ts_route rt;
+	struct ts_stop stops[2];
+	struct ts_sim_result r;
+	struct ts_stop_result sr[2];
+	struct ts_section_result sec;
+	hand_run(&rt, stops, &r, sr, &sec);
+	struct ts_timetable tt;
+	struct ts_tt_stop ts[2];
+	memset(&tt, 0, sizeof tt);
+	memset(ts, 0, sizeof ts);
+	snprintf(tt.name, sizeof tt.name, "Hand");
+	snprintf(ts[0].name, sizeof ts[0].name, "A");
+	snprintf(ts[1].name, sizeof ts[1].name, "B");
+	ts[0].arrive_s = NAN;
+	ts[0].depart_s = 36000;
+	ts[1].arrive_s = 36100;
+	ts[1].depart_s = NAN;
+	tt.nstops = 2;
+	tt.stops = ts;
+	/* power to 20 m/s (72 km/h) to 600 m, then coast */
+	struct ts_advice adv[2] = {{0, 600, TS_ACT_POWER, 20}, {600, 1000, TS_ACT_COAST, 0}};
+	struct ts_tt_section s;
+	memset(&s, 0, sizeof s);
+	s.scheduled_s = s.allowed_s = 100;
+	struct ts_eco_section *x = &s.eco;
+	x->scheduled_s = 100;
+	x->minimum_s = 80;
+	x->energy_minimum_J = 3.6e6;
+	x->eco_s = x->optimal_s = 99.5;
+	x->energy_eco_J = x->energy_optimal_J = 2.7e6;
+	x->eco_method = "optimal";
+	x->linear_s = 99;
+	x->energy_linear_J = 3.24e6;
+	x->mareco_s = x->energy_mareco_J = NAN;
+	x->mareco_why = "no cruise speed with its coasting point arrives on time";
+	x->linear = x->mareco = (struct ts_drive)TS_DRIVE_INIT;
+	x->eco = (struct ts_drive)TS_DRIVE_INIT;
+	x->eco.nadvice = x->nadvice = 2;
+	x->eco.advice = x->advice = adv;
+	struct ts_drive drv = x->eco;
+	double times[8] = {NAN, 36080, 36000, NAN, NAN, 36099.5, 36000, NAN};
+	struct ts_tt_check c;
+	memset(&c, 0, sizeof c);
+	c.eco = 1;
+	c.nsections = 1;
+	c.sections = &s;
+	c.drives = &drv;
+	c.minimum_arrival_s = times;
+	c.minimum_departure_s = times + 2;
+	c.driven_arrival_s = times + 4;
+	c.driven_departure_s = times + 6;
+	c.totals.scheduled_s = 100;
+	c.totals.minimum_s = 80;
+	c.totals.eco_s = 99.5;
+	c.totals.energy_minimum_J = 3.6e6;
+	c.totals.energy_eco_J = 2.7e6;
+	c.totals.energy_linear_J = 3.24e6;
+	c.totals.energy_mareco_J = NAN;
+	c.totals.feasible = 1;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_timetable_json(&b, &tt, &rt, t, &c);
+	/* the EL 18 is electric */
+	CHECK_HOLDS(&b, "\"energy_input_is\": \"pantograph\",");
+	CHECK_HOLDS(&b, "\"optimal_why\": null,");
+	/* 3.24e6 J = 0.9 kWh */
+	CHECK_HOLDS(&b, "\"energy_linear_kwh\": 0.9,\n      \"linear_why\": null,");
+	CHECK_HOLDS(&b, "\"mareco_s\": null,\n      \"energy_mareco_kwh\": null,\n"
+			"      \"mareco_why\": \"no cruise speed with its coasting point arrives on time\",");
+	CHECK_HOLDS(&b, "\"advice\": [\n        {\n          \"from_m\": 0,\n          \"to_m\": 600,\n"
+			"          \"action\": \"power\",\n          \"speed_kmh\": 72\n        },");
+	CHECK_HOLDS(&b, "\"action\": \"coast\",\n          \"speed_kmh\": 0\n        }\n      ],\n"
+			"      \"advice_why\": null");
+	/* the totals: linear's 0.9 kWh, mareco's none */
+	CHECK_HOLDS(&b, "\"energy_linear_kwh\": 0.9,\n    \"energy_mareco_kwh\": null,");
+	ts_buf_release(&b);
+	ts_report_timetable_text(&b, &tt, &rt, t, &c);
+	/* 2.7e6 J = 0.75 kWh, shown 0.8 (printf rounds the binary 0.75 to even) */
+	CHECK_HOLDS(&b, "      0.9         -    25.0 optimal\n");
+	CHECK_HOLDS(&b, "\nnote       A - B, mareco: no cruise speed with its coasting point arrives "
+			"on time\n");
+	CHECK_HOLDS(&b, "driver advice\nfrom       to           from km     to km  action       km/h\n"
+			"A          B              0.000     0.600  power        72.0\n"
+			"                          0.600     1.000  coast           -\n");
+	CHECK_LACKS(&b, "nan");
+	ts_buf_release(&b);
+	/* the linear drive instead, a scaled ceiling: no advice, and why */
+	x->eco = drv = (struct ts_drive)TS_DRIVE_INIT;
+	x->eco.ceiling_scale = drv.ceiling_scale = 0.9;
+	x->eco_method = "linear";
+	ts_report_timetable_json(&b, &tt, &rt, t, &c);
+	CHECK_HOLDS(&b, "\"advice\": [],\n      \"advice_why\": \"the drive is no driver advice: "
+			"every speed ceiling scaled by 0.900\"");
+	ts_buf_release(&b);
+	ts_report_timetable_text(&b, &tt, &rt, t, &c);
+	CHECK_HOLDS(&b, "A          B          no advice: every speed ceiling scaled by 0.900\n");
+	ts_buf_release(&b);
+	ts_report_advice_csv(&b, &rt, &drv, 1);
+	CHECK_STR(b.data, "section,from_m,to_m,action,speed_kmh\n# section 1 (A - B): the drive is "
+			  "no driver advice (every speed ceiling scaled by 0.900)\n",
+		  "the advice CSV of a drive that is no advice");
+	ts_buf_release(&b);
+}
+
 int main(void)
 {
 	check_traps();
@@ -282,6 +391,7 @@ int main(void)
 		test_run_json(t);
 		test_run_text(t);
 		test_timetable(t);
+		test_timetable_eco_hand(t);
 	}
 	test_course_csv();
 	test_maxload_check();
