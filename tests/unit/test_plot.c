@@ -1,7 +1,7 @@
 /* test_plot.c - pictures: each plot rendered to PNG and read back (its
  * size; every data colour covers a plausible number of pixels inside its
- * panel and none outside; the run profile's bands and a load table's
- * start-limited stretches where they belong),
+ * panel and none outside; the run profile's bands, its advice strip and a
+ * load table's start-limited stretches where they belong),
  * SVG well-formed, two renders byte-identical in every format, and bad
  * names and paths rejected with no file left behind. */
 #include "check.h"
@@ -686,6 +686,119 @@ done:
 	demo_free(rt, t, sim, &r);
 }
 
+/* --- the run profile with driver advice (run --advice --plot) --- */
+
+struct advice_ctx {
+	struct run_ctx run;
+	const struct ts_advice *a;
+	size_t n;
+};
+
+static enum ts_status render_advice(const char *path, const void *ctx, struct ts_plot_layout *lay,
+				    struct ts_err *e)
+{
+	const struct advice_ctx *c = ctx;
+	return ts_plot_profile_advice(path, c->run.rt, c->run.t, c->run.r, NULL, 0, c->a, c->n, lay,
+				      NULL, e);
+}
+
+static long inside(const char *png, unsigned rgb, const struct ts_plot_area *a)
+{
+	struct count c;
+	return read_png(png, rgb, a, &c) ? -1 : c.inside;
+}
+
+static void advice_checks(struct ts_stock *st)
+{
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_route *rt = NULL;
+	struct ts_train *t = NULL;
+	struct ts_sim *sim = NULL;
+	struct ts_sim_result r;
+	if (demo_run(st, &rt, &t, &sim, &r, &e)) {
+		CHECK(0, "demo run: %s", e.msg);
+		goto done;
+	}
+	/* each action once, nothing from 20 to 30 km */
+	static const struct ts_advice adv[] = {{0, 10000, TS_ACT_POWER, 0},
+					       {10000, 14600, TS_ACT_HOLD, 25},
+					       {14600, 20000, TS_ACT_COAST, 0},
+					       {30000, 35000, TS_ACT_BRAKE, 20}};
+	struct advice_ctx c = {{rt, t, &r}, adv, 4};
+	struct ts_plot_layout lay;
+	char png[256];
+	render_all("advice", render_advice, &c, &lay, png, sizeof png);
+	CHECK(lay.nareas == 5, "with advice: %zu areas, want 5", lay.nareas);
+	struct ts_plot_layout four = lay;
+	four.nareas = 4;
+	size_check(png, &four, TS_PLOT_PROFILE_W_PX, TS_PLOT_PROFILE_H_PX);
+	const struct ts_plot_area *s = &lay.area[4], *sp = &lay.area[0], *gr = &lay.area[1];
+	/* the strip under the speed panel's ticks, above the gradients, as wide */
+	CHECK(s->y0_px > sp->y1_px && s->y1_px < gr->y0_px && s->y1_px - s->y0_px >= 8 &&
+		      s->x0_px == sp->x0_px && s->x1_px == sp->x1_px,
+	      "the strip at %g to %g px between %g and %g", s->y0_px, s->y1_px, sp->y1_px, gr->y0_px);
+	/* a stretch of d km of the 42 km over the strip's w px is d/42 w px wide,
+	 * by the strip's height less its frame's two rows: power 10 km (261 px of
+	 * 1096 by 8 rows: 2088), hold 4.6 km (960), coast 5.4 km (1127; a stop's
+	 * dashed line at 14.6 km takes a few), brake 5 km (1044); within 2 % of
+	 * each (an edge pixel antialiased either side) */
+	double w = s->x1_px - s->x0_px, h = s->y1_px - s->y0_px - 2;
+	static const struct {
+		const char *what;
+		unsigned rgb;
+		double km;
+	} want[] = {{"power", TS_PLOT_RGB_ADVICE_POWER, 10},
+		    {"hold", TS_PLOT_RGB_ADVICE_HOLD, 4.6},
+		    {"coast", TS_PLOT_RGB_ADVICE_COAST, 5.4},
+		    {"brake", TS_PLOT_RGB_ADVICE_BRAKE, 5}};
+	double km = rt->length_m / 1000;
+	for (size_t k = 0; k < 4; k++) {
+		long n = inside(png, want[k].rgb, s);
+		double area = want[k].km / km * w * h;
+		CHECK(n >= 0.98 * area && n <= 1.02 * area, "%s: %ld px in the strip, want %.0f",
+		      want[k].what, n, area);
+	}
+#define COL(x_km) ((int)floor(s->x0_px + (x_km) / km * w))
+	/* no advice from 20 to 30 km: none of the four at 25 km; above and
+	 * below the strip, down to the gradients, none at 5 km (power) */
+	for (size_t k = 0; k < 4; k++)
+		CHECK(column_count(png, want[k].rgb, COL(25.0), (int)s->y0_px, (int)s->y1_px, s) == 0,
+		      "%s at 25 km, where there is no advice", want[k].what);
+	CHECK(column_count(png, TS_PLOT_RGB_ADVICE_POWER, COL(5.0), (int)sp->y1_px + 1,
+			   (int)s->y0_px, s) == 0 &&
+		      column_count(png, TS_PLOT_RGB_ADVICE_POWER, COL(5.0), (int)s->y1_px + 1,
+				   (int)gr->y0_px, s) == 0,
+	      "the strip's colour stays in the strip");
+#undef COL
+	/* the legend row: the demo run never coasts, so the speed panel's coast
+	 * colour is the regimes' swatch and, with advice, a 26 x 12 px box */
+	char plain[256];
+	path_in(plain, sizeof plain, "advice_none.png");
+	CHECK(ts_plot_profile_advice(plain, rt, t, &r, NULL, 0, NULL, 0, NULL, NULL, &e) == TS_OK,
+	      "%s", e.msg);
+	long with = inside(png, TS_PLOT_RGB_COAST, sp), without = inside(plain, TS_PLOT_RGB_COAST, sp);
+	CHECK(with >= without + 250, "the advice legend's coast box: %ld px, %ld without", with,
+	      without);
+	/* without advice: ts_plot_profile's bytes */
+	char p2[256];
+	path_in(p2, sizeof p2, "advice_plain.png");
+	CHECK(ts_plot_profile(p2, rt, t, &r, NULL, NULL, &e) == TS_OK, "%s", e.msg);
+	CHECK(same_bytes(plain, p2), "no advice: the plain profile's bytes");
+	/* stretches backwards or of no action: refused, no file */
+	struct ts_advice bad[2] = {{5000, 4000, TS_ACT_POWER, 0}, {0, 1000, (enum ts_action)7, 0}};
+	for (int k = 0; k < 2; k++) {
+		char p[256];
+		path_in(p, sizeof p, k ? "advice_bad_action.svg" : "advice_backwards.svg");
+		ts_err_init(&e);
+		CHECK(ts_plot_profile_advice(p, rt, t, &r, NULL, 0, &bad[k], 1, NULL, NULL, &e) ==
+			      TS_ERR_INPUT, "bad advice %d: TS_ERR_INPUT", k);
+		CHECK(access(p, F_OK) != 0, "bad advice %d: no file", k);
+	}
+done:
+	demo_free(rt, t, sim, &r);
+}
+
 struct tt_ctx {
 	const struct ts_timetable *tt;
 	const struct ts_route *rt;
@@ -1082,6 +1195,7 @@ int main(void)
 	format_checks();
 	profile_checks(st);
 	band_checks(st);
+	advice_checks(st);
 	timetable_checks(st);
 	effort_checks(st);
 	loadtable_checks(st);
