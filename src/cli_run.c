@@ -324,7 +324,7 @@ static int write_files(struct args *a, struct ts_outdir **od, const struct ts_bu
 		       const struct ts_train *t, const struct ts_sim_result *res,
 		       const struct dyn_report *d, const struct ts_advice_plan *adv)
 {
-	static struct profile p;
+	struct profile p;
 	p.rt = rt;
 	p.t = t;
 	p.res = res;

@@ -825,6 +825,9 @@ static void timetable_checks(struct ts_stock *st)
 	memset(&rmin, 0, sizeof rmin);
 	memset(&reco, 0, sizeof reco);
 	struct ts_drive drives[8];
+	/* the eco sections own their advice, which the drives borrow */
+	struct ts_eco_section es[8];
+	memset(es, 0, sizeof es);
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
 	if (ts_timetable_load("timetables/regional_demo.yaml", &tt, &e) ||
@@ -840,13 +843,12 @@ static void timetable_checks(struct ts_stock *st)
 		goto done;
 	}
 	for (size_t i = 0; i + 1 < tt->nstops; i++) {
-		struct ts_eco_section es;
 		double sched = tt->stops[i + 1].arrive_s - tt->stops[i].depart_s;
-		if (ts_opt_eco_section(sim, rt, t, i, sched, &oo, &es, &e)) {
+		if (ts_opt_eco_section(sim, rt, t, i, sched, &oo, &es[i], &e)) {
 			CHECK(0, "eco section %zu: %s", i, e.msg);
 			goto done;
 		}
-		drives[i] = es.eco;
+		drives[i] = es[i].eco;
 	}
 	so.record = 1;
 	if (ts_sim_new(rt, t, &so, &rec, &e) || ts_sim_run_drive(rec, NULL, &rmin, &e) ||
@@ -875,6 +877,8 @@ static void timetable_checks(struct ts_stock *st)
 	      "no eco run, no eco colour");
 	colour_check(p, "minimum-time run alone", TS_PLOT_RGB_MINIMUM, &lay.area[0], 500);
 done:
+	for (size_t i = 0; i < 8; i++)
+		ts_eco_section_release(&es[i]);
 	ts_sim_result_release(&rmin);
 	ts_sim_result_release(&reco);
 	ts_sim_free(rec);

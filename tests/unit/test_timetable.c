@@ -64,6 +64,7 @@ static void eco_checks(const char *file, int *infeasible_seen)
 			*infeasible_seen = 1;
 			CHECK_NEAR(r.eco_s, r.minimum_s, 1e-9, 0, "infeasible section driven in minimum time");
 			CHECK(!strcmp(r.eco_method, "minimum"), "infeasible: method %s", r.eco_method);
+			ts_eco_section_release(&r);
 			continue;
 		}
 		/* a baseline that found no drive on time says so (NAN and why) */
@@ -94,6 +95,7 @@ static void eco_checks(const char *file, int *infeasible_seen)
 			      "%s section %zu: COBYLA improves on both heuristics (%s: %.3f kWh, "
 			      "linear %.3f, mareco %.3f)", file, i, r.eco_method, r.energy_eco_J / 3.6e6,
 			      r.energy_linear_J / 3.6e6, r.energy_mareco_J / 3.6e6);
+		ts_eco_section_release(&r);
 	}
 	close_tt(&u);
 }
@@ -390,6 +392,7 @@ static void flat_saving(void)
 		   "the saving: the reference's 16.516 %");
 	CHECK_NEAR(r.eco.cruise_mps, vc, 0.2 / 3.6, 0, "cruising within 0.2 km/h of the optimum");
 	CHECK(r.eco_s <= 767 && r.eco_s >= 766, "arrives within 1 s of the schedule: %.3f s", r.eco_s);
+	ts_eco_section_release(&r);
 	close_tt(&u);
 }
 
