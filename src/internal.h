@@ -71,6 +71,9 @@ const char *ts_file_kind(unsigned mode);
  * UTF-8 byte-order mark at its start is dropped; a file holding a NUL byte
  * is refused with that byte's line and column. */
 enum ts_status ts_csv_load(const char *path, char **out, struct ts_err *e);
+/** The same checks on text already read (@buf, NUL-terminated, *@len bytes):
+ * a byte-order mark dropped in place (*@len shortened), a NUL byte refused. */
+enum ts_status ts_csv_text(const char *path, char *buf, size_t *len, struct ts_err *e);
 /** The next line with content from *@cursor, cut off in place at its
  * newline; blank lines and # comments are skipped.  *@lineno counts every
  * line taken, so it is the returned line's number (or, at the end, the
@@ -210,6 +213,11 @@ static inline int ts_kn_digits(double a_N, double b_N)
  * traction or no suspension block); report_json.c. */
 int ts_report_start_transfer(const struct ts_vehicle *v, const struct ts_phys_opts *o, double *mu,
 			     double *factor);
+
+/** Whether the input energy of a run of @t is fuel (a traction unit is a
+ * diesel), as the simulator decides it for ts_sim_result.diesel
+ * (report_json.c). */
+int ts_report_diesel(const struct ts_train *t);
 
 /* --load-transfer at one speed: one traction unit of a group under its own
  * available effort, quasi-static (pitch.h) */
