@@ -1380,6 +1380,12 @@ static enum ts_status build_advice(const struct ts_eco_dp_grid *g, struct ts_eco
 		d->advice[k] = (struct ts_advice){s[k].from, s[k].to, (enum ts_action)s[k].action,
 						  s[k].speed};
 	d->nadvice = ns;
+	/* power up to the speed then held: the path's power may end a grid
+	 * speed above it (its forward pass ends a power at any speed), and a
+	 * train that follows the advice would hold that higher speed */
+	for (size_t k = 0; k + 1 < ns; k++)
+		if (d->advice[k].action == TS_ACT_POWER && d->advice[k + 1].action == TS_ACT_HOLD)
+			d->advice[k].speed_mps = d->advice[k + 1].speed_mps;
 	/* braking into the stop: the electric brake down to the speed where
 	 * the programme's last step (the arrival) begins, not to rest, so that
 	 * a train that follows it a little early coasts the last metres into

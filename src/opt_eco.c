@@ -270,10 +270,12 @@ static enum ts_status retime(struct tune *t, double k0)
 	return tune_to_schedule(t, k0, 0);
 }
 
-/* The polish: each move in turn (the coasting point, the braking point,
- * the coasting point again) by golden-section search over ECO_POLISH_M
- * either side, ECO_POLISH_STEPS steps, each drive retimed to the schedule;
- * the best drive on time kept, simulated again into t. */
+/* The polish: each move in turn, twice, the braking point first (a
+ * braking stretch begun too early for the coasting point leaves the train
+ * crawling to the stop, which no coasting point mends), by golden-section
+ * search over ECO_POLISH_M either side, ECO_POLISH_STEPS steps, each drive
+ * retimed to the schedule; the best drive on time kept, simulated again
+ * into t. */
 #define ECO_POLISH_M 400.0
 #define ECO_POLISH_STEPS 12
 
@@ -330,9 +332,9 @@ static enum ts_status golden(struct tune *t, int j, struct best *b)
 static enum ts_status polish(struct tune *t)
 {
 	struct best b = {t->E, {t->mv[0], t->mv[1]}, t->k};
-	static const int order[3] = {0, 1, 0};
+	static const int order[4] = {1, 0, 1, 0};
 	enum ts_status st;
-	for (int o = 0; o < 3; o++)
+	for (int o = 0; o < 4; o++)
 		if (t->bnd[order[o]] < t->n && (st = golden(t, order[o], &b)))
 			return st;
 	t->mv[0] = b.mv[0];

@@ -379,11 +379,14 @@ static void flat_saving(void)
 	 * coasting, is the reference optimum within the schedule less 0.01 s:
 	 * cruising at 101.154 km/h, coasting from 16.329 km, 64.51373 kWh, a
 	 * saving of 1 - 64.51373/77.27707 = 16.516 %.  The eco drive (the
-	 * dynamic programme on its 0.1 m/s by 15 m grid, its advice replayed
-	 * and its speeds and coasting point polished) lands 3e-4 above it:
-	 * tolerance 1e-3 of the energy (0.065 kWh), 1e-3 of the saving, the
-	 * speed held within 0.5 km/h and the coasting point within 100 m (the
-	 * energy is flat in both near the optimum: 0.5 km/h off costs 2e-5). */
+	 * dynamic programme on its 0.1 m/s by 15 m grid, its advice replayed,
+	 * its speeds, coasting and braking points polished) lands 9e-6 below
+	 * it, holding 101.147 km/h and coasting from 16.332 km (its braking
+	 * into the stop begins with the electric brake at its limit, which
+	 * regenerates a little more than braking at the service rate):
+	 * tolerance 1e-4 of the energy and of the saving, the speed held within
+	 * 0.1 km/h and the coasting point within 20 m (the energy is flat in
+	 * both near the optimum: 0.8 km/h and 260 m off cost 3e-4). */
 	double vc, xc, E_opt = r425_optimum(767 - 0.01, &vc, &xc);
 	double hold_mps = 0, hold_m = 0, coast_m = NAN;
 	for (size_t k = 0; k < r.nadvice; k++) {
@@ -400,11 +403,11 @@ static void flat_saving(void)
 	       vc * 3.6, xc, E_opt / 3.6e6, hold_mps * 3.6, coast_m, r.energy_eco_J / 3.6e6,
 	       r.energy_minimum_J / 3.6e6, E_min / 3.6e6);
 	CHECK(!strcmp(r.eco_method, "optimal"), "the optimal drive is the best (%s)", r.eco_method);
-	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-3, "eco energy: the reference optimum");
-	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 1e-3, 0,
+	CHECK_NEAR(r.energy_eco_J, E_opt, 0, 1e-4, "eco energy: the reference optimum");
+	CHECK_NEAR(1 - r.energy_eco_J / r.energy_minimum_J, 1 - E_opt / E_min, 1e-4, 0,
 		   "the saving: the reference's 16.516 %");
-	CHECK_NEAR(hold_mps, vc, 0.5 / 3.6, 0, "holding within 0.5 km/h of the optimum");
-	CHECK_NEAR(coast_m, xc, 100, 0, "coasting from within 100 m of the optimum's point");
+	CHECK_NEAR(hold_mps, vc, 0.1 / 3.6, 0, "holding within 0.1 km/h of the optimum");
+	CHECK_NEAR(coast_m, xc, 20, 0, "coasting from within 20 m of the optimum's point");
 	CHECK(r.eco_s <= 767 && r.eco_s >= 767 - 0.01, "arrives within 0.01 s of the schedule: %.3f s",
 	      r.eco_s);
 	ts_eco_section_release(&r);
