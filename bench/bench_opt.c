@@ -1,11 +1,13 @@
 /* bench_opt.c - speed of the NLopt searches: maxload along routes/demo.yaml
  * (el18 pulling wagon_4x18t, without and with a 60 km/h minimum speed) and
- * along routes/ostsachsen.yaml (50 km/h), a 6 x 6 steady load table and
- * timetable --eco.  Prints the median wall time per search and the
- * evaluations used. */
+ * along routes/ostsachsen.yaml (50 km/h), a 6 x 6 steady load table,
+ * timetable --eco on the regional timetable and on the 101.8 km section of
+ * routes/ostsachsen.yaml.  Prints the median wall time per search, the
+ * evaluations used and, for the long section, the peak resident memory. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "trainsim/trainsim.h"
@@ -108,6 +110,7 @@ static void bench_eco(const char *file)
 				return;
 			}
 			sims += r.evaluations;
+			ts_eco_section_release(&r);
 		}
 		dt[k] = now() - t0;
 		ts_sim_free(sim);
@@ -117,8 +120,57 @@ static void bench_eco(const char *file)
 		ts_timetable_free(tt);
 	}
 	qsort(dt, RUNS, sizeof *dt, cmp);
-	printf("%-44s median %7.1f ms, %d section simulations\n", "timetable --eco regional_demo",
-	       dt[RUNS / 2] * 1e3, sims);
+	printf("%-44s median %7.1f ms, %d section simulations (target: under 1 s)\n",
+	       "timetable --eco regional_demo", dt[RUNS / 2] * 1e3, sims);
+}
+
+static long peak_rss_kib(void)
+{
+	struct rusage u;
+	getrusage(RUSAGE_SELF, &u);
+	return u.ru_maxrss;
+}
+
+/* --eco on one long section: Ostsachsen's 101.8 km with db_425, allowed
+ * its minimum running time plus 10 % */
+static void bench_eco_long(struct ts_stock *st, const struct ts_route *r)
+{
+	enum { RUNS = 3 };
+	double dt[RUNS];
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_train *t;
+	struct ts_sim *sim;
+	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
+	struct ts_section_result fast;
+	if (ts_train_build(st, "db_425", &t, &e) || ts_sim_new(r, t, &so, &sim, &e) ||
+	    ts_sim_run_section(sim, 0, NULL, &fast, &e)) {
+		printf("bench: %s\n", e.msg);
+		return;
+	}
+	long rss0 = peak_rss_kib();
+	struct ts_eco_section res;
+	int sims = 0;
+	for (int k = 0; k < RUNS; k++) {
+		double t0 = now();
+		if (ts_opt_eco_section(sim, r, t, 0, 1.1 * fast.running_time_s, &oo, &res, &e)) {
+			printf("bench: %s\n", e.msg);
+			break;
+		}
+		dt[k] = now() - t0;
+		sims = res.evaluations;
+		if (k + 1 < RUNS)
+			ts_eco_section_release(&res);
+	}
+	qsort(dt, RUNS, sizeof *dt, cmp);
+	printf("%-44s median %7.1f ms, %d section simulations, %.2f of %.2f kWh, peak RSS %ld KiB "
+	       "(+%ld KiB; target: under 3 s)\n", "timetable --eco 101.8 km section (db_425)",
+	       dt[RUNS / 2] * 1e3, sims, res.energy_eco_J / 3.6e6, res.energy_minimum_J / 3.6e6,
+	       peak_rss_kib(), peak_rss_kib() - rss0);
+	ts_eco_section_release(&res);
+	ts_sim_free(sim);
+	ts_train_free(t);
 }
 
 int main(void)
@@ -142,6 +194,7 @@ int main(void)
 		printf("bench: %s\n", e.msg);
 	} else {
 		bench("maxload along Ostsachsen, min 50 km/h", st, ost, 50 / 3.6);
+		bench_eco_long(st, ost);
 		ts_route_free(ost);
 	}
 	ts_stock_free(st);
