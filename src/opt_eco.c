@@ -155,6 +155,7 @@ struct tune {
 	size_t bnd[2];         /* boundaries: between base[b] and base[b + 1]; n: none */
 	double mv[2];          /* their moves (m) */
 	double k;              /* the speed knob of the last drive */
+	double T_start;        /* tune_to_schedule: the time at its first knob (NAN: failed) */
 	double T, E;
 	int ok;
 };
@@ -205,6 +206,7 @@ static enum ts_status tune_at(struct tune *t, double k)
 
 /* Is the tuned drive on time: within [T_sched - ECO_WINDOW_S, T_sched]? */
 #define ECO_WINDOW_S 0.01
+#define ECO_ROUNDS 4
 
 /* The knob k that puts the drive on time, from @k0, by bisection (T falls
  * as k grows; a failed drive, stopping short of the stop, counts as late);
@@ -215,6 +217,7 @@ static enum ts_status tune_to_schedule(struct tune *t, double k0, int early_ok)
 	enum ts_status st = tune_at(t, k0);
 	if (st)
 		return st;
+	t->T_start = t->ok ? t->T : NAN;
 	int late = !t->ok || t->T > sched;
 	if (!late && (early_ok || t->T >= sched - ECO_WINDOW_S))
 		return TS_OK;
@@ -359,10 +362,11 @@ static enum ts_status optimal_drive(struct eco *q, const struct ts_route *route,
 	memset(&dp, 0, sizeof dp);
 	struct tune t = {.q = q};
 	/* the programme's own running time differs from the simulator's by its
-	 * grid: aim it at the schedule less what its last answer was late by,
-	 * at most three times */
+	 * grid: where no knob puts its drive on time, aim it again at the
+	 * schedule less what its drive took more than it, at most
+	 * ECO_ROUNDS times */
 	double target = q->scheduled_s;
-	for (int round = 0; round < 3; round++) {
+	for (int round = 0; round < ECO_ROUNDS; round++) {
 		if ((st = ts_eco_dp_search(g, target, &dp, e)))
 			break;
 		free(t.adv);
@@ -386,9 +390,12 @@ static enum ts_status optimal_drive(struct eco *q, const struct ts_route *route,
 				st = polish(&t);
 			break;
 		}
-		if (!dp.met || !t.ok)
+		if (!dp.met || isnan(t.T_start))
 			break;
-		target -= t.T - q->scheduled_s + ECO_WINDOW_S;
+		/* aim the programme earlier by what the drive of its advice
+		 * took more than it, and a little more each round */
+		target = q->scheduled_s - (t.T_start - dp.time_s) - ECO_WINDOW_S -
+			 0.05 * (round + 1);
 	}
 	ts_eco_dp_free(g);
 	if (!st && t.ok && t.T <= q->scheduled_s) {

@@ -414,11 +414,67 @@ static void flat_saving(void)
 	close_tt(&u);
 }
 
+/* The eco drive of one section against its allowed time: with no slack
+ * (the minimum running time itself, and 0.3 s more, within the 0.5 s that
+ * counts as none) it is the minimum-time drive; with more slack it never
+ * costs more.  The optimum E(T) falls with T; the eco drive's own error
+ * against it (1e-4 on the level, test_eco_ref on the demo line) is the
+ * tolerance: 2e-4 of the energy from one allowed time to the next, which
+ * lie 2 to 20 s apart and differ by 1 % or more. */
+static void slack_monotone(const char *file, size_t i)
+{
+	struct ts_err e;
+	ts_err_init(&e);
+	struct tt_run u;
+	if (open_tt(file, &u, &e)) {
+		CHECK(0, "%s: %s", file, e.msg);
+		close_tt(&u);
+		return;
+	}
+	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
+	struct ts_section_result fast;
+	if (ts_sim_run_section(u.sim, i, NULL, &fast, &e)) {
+		CHECK(0, "%s section %zu: %s", file, i, e.msg);
+		close_tt(&u);
+		return;
+	}
+	static const double extra_s[] = {0, 0.3, 2, 5, 10, 20, 40, 60};
+	double last_J = INFINITY;
+	for (size_t k = 0; k < sizeof extra_s / sizeof *extra_s; k++) {
+		double allowed = fast.running_time_s + extra_s[k];
+		struct ts_eco_section r;
+		if (ts_opt_eco_section(u.sim, u.rt, u.t, i, allowed, &oo, &r, &e)) {
+			CHECK(0, "%s section %zu, %+.1f s: %s", file, i, extra_s[k], e.msg);
+			break;
+		}
+		if (extra_s[k] < 0.5) {
+			CHECK(!strcmp(r.eco_method, "minimum") && r.eco_s == fast.running_time_s &&
+				      r.energy_eco_J == fast.energy_input_J,
+			      "%s section %zu, %+.1f s of slack: the minimum-time drive (%s)", file, i,
+			      extra_s[k], r.eco_method);
+		} else {
+			CHECK(r.eco_s <= allowed && r.eco_s >= allowed - 0.01,
+			      "%s section %zu, %+.1f s: within 0.01 s of the allowed time (%.3f of %.3f s)",
+			      file, i, extra_s[k], r.eco_s, allowed);
+			CHECK(r.energy_eco_J <= last_J * (1 + 2e-4),
+			      "%s section %zu, %+.1f s: more slack costs no more (%.4f after %.4f kWh)",
+			      file, i, extra_s[k], r.energy_eco_J / 3.6e6, last_J / 3.6e6);
+		}
+		printf("# %s section %zu: allowed %.2f s, eco %.3f s, %.4f kWh (%s)\n", file, i,
+		       allowed, r.eco_s, r.energy_eco_J / 3.6e6, r.eco_method);
+		last_J = r.energy_eco_J;
+		ts_eco_section_release(&r);
+	}
+	close_tt(&u);
+}
+
 int main(void)
 {
 	check_traps();
 	parse_errors();
 	flat_saving();
+	slack_monotone("timetables/regional_demo.yaml", 2);
+	slack_monotone("timetables/freight_demo.yaml", 0);
 	int infeasible = 0, n = 0;
 	DIR *d = opendir("timetables");
 	struct dirent *de;
