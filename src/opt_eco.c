@@ -496,13 +496,20 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 	out->linear_s = out->energy_linear_J = NAN;
 	out->mareco_s = out->energy_mareco_J = NAN;
 	out->optimal_s = out->energy_optimal_J = NAN;
-	/* (1) linear margin: speeds scaled by k, the smallest k on time */
+	/* (1) linear margin: speeds scaled by k, the smallest k on time (the
+	 * simulator scales braking targets only under the service deceleration) */
 	struct heuristic h = {&q, train, 0};
-	if ((st = bisect_on_time(&h, linear_drive, 0.05, 1, 1e-6, &out->linear, &out->linear_s,
-				 &out->energy_linear_J)))
-		return st;
-	if (isnan(out->linear_s))
-		out->linear_why = "no scaling of the speeds arrives on time";
+	struct ts_sim_figures fig;
+	ts_sim_figures(sim, &fig);
+	if (fig.force_brake) {
+		out->linear_why = "scaled speeds need the service-deceleration braking model";
+	} else {
+		if ((st = bisect_on_time(&h, linear_drive, 0.05, 1, 1e-6, &out->linear,
+					 &out->linear_s, &out->energy_linear_J)))
+			return st;
+		if (isnan(out->linear_s))
+			out->linear_why = "no scaling of the speeds arrives on time";
+	}
 	/* (2) cruise, then coast to half the cruise speed before the final
 	 * braking (distance from the level-track coasting curve); the lowest
 	 * cruise speed on time */

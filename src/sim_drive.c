@@ -89,6 +89,8 @@ int sim_roots(double t, const double *y, double *g, void *data)
 		g[G_3] = v - STALL_SPEED_MPS;
 		if (s->ebrake) /* the brake stretch's speed reached */
 			g[G_KINK] = v - s->ebrake_floor_mps;
+		else if (s->brake_wait) /* braking due */
+			g[G_KINK] = sim_ebrake_due(s, x, v, s->brake_to_m, s->brake_vt_mps);
 		break;
 	case TS_REG_HOLD: {
 		struct fstate f;
@@ -259,7 +261,7 @@ static void advise(struct ts_sim *s, double x, double v)
 					    ? &d->advice[s->adv_k] : NULL;
 	s->coast_x = INFINITY;
 	s->adv_end = a ? a->to_m : s->adv_k < d->nadvice ? d->advice[s->adv_k].from_m : INFINITY;
-	int eb = 0;
+	int eb = 0, wait = 0;
 	if (a && (a->action == TS_ACT_POWER || a->action == TS_ACT_HOLD)) {
 		double cap = a->speed_mps > 0 ? a->speed_mps : INFINITY;
 		if (v > cap)
@@ -271,7 +273,20 @@ static void advise(struct ts_sim *s, double x, double v)
 		eb = a->action == TS_ACT_BRAKE && s->floor_hit != s->adv_k + 1 &&
 		     v > a->speed_mps && sim_electric_brake(s, INFINITY, v) > 0;
 		s->ebrake_floor_mps = a->speed_mps;
+		s->brake_to_m = a->to_m;
+		/* due where braking at that rate comes down to the stretch's
+		 * speed at its end, or, into the stop, to rest at the stop */
+		s->brake_vt_mps = fabs(a->to_m - s->seg_end) <= EPS_POS_M ? 0 : a->speed_mps;
+		if (eb && !s->ebrake) {
+			/* not before it is due (a root a hair short of zero counts) */
+			double due = sim_ebrake_due(s, x, v, a->to_m, s->brake_vt_mps);
+			if (due < -1e-9 * (v * v + 1)) {
+				eb = 0;
+				wait = 1;
+			}
+		}
 	}
+	s->brake_wait = wait;
 	if (eb != s->ebrake)
 		s->end_valid = 0;
 	s->ebrake = eb;
@@ -456,6 +471,8 @@ static enum ts_status reinit(struct run *u, struct ts_err *e)
 	if (!st && (s->reg == TS_REG_ACCEL || s->reg == TS_REG_COAST)) {
 		/* creeping: G_3 also upwards, where G_CREEP is disarmed again */
 		int dir[NG] = {1, 1, 1, s->creep ? 0 : -1, 0, 1, -1, -1, -1};
+		if (s->reg == TS_REG_COAST && s->brake_wait)
+			dir[G_KINK] = 1; /* braking falls due */
 		st = ts_ode_set_root_direction(s->ode, dir, e);
 	} else if (!st) {
 		int dir[NG] = {1, -1, 1, 0, 0, 0, 0, 0, 0};
@@ -1024,6 +1041,7 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 	s->adv_k = 0;
 	s->adv_end = INFINITY;
 	s->ebrake = 0;
+	s->brake_wait = 0;
 	s->floor_hit = 0;
 	if (!s->su->force_brake)
 		sim_scale_targets(s, s->drive ? s->drive->ceiling_scale : 1);
@@ -1084,13 +1102,14 @@ enum ts_status sim_run_section(struct run *u, size_t i, double t_run0, struct ts
 		}
 		struct lock_state before;
 		enum ts_regime reg_before = s->reg;
-		int ebrake_before = s->ebrake;
+		int ebrake_before = s->ebrake, wait_before = s->brake_wait;
 		double v_before = u->y[Y_V];
 		if (lp.plain)
 			sim_lock_save(s, &before);
 		if ((st = decide(u, NULL, hint, e)) || (st = check_short(u, 0, t_run0, e)))
 			return st;
 		if (lp.plain && s->reg == reg_before && s->ebrake == ebrake_before &&
+		    s->brake_wait == wait_before &&
 		    u->y[Y_V] == v_before && sim_lock_restore_same(s, &before))
 			lp.fresh = 0; /* the same equations on: only the roots moved on */
 		lp.plain = 0;

@@ -24,7 +24,10 @@
  *                  earlier, and the run reports where)
  *     coast        F = F_b = 0; driven by advice in a brake stretch, the
  *                  electric brake at its limit: F_b = min(F_regen,
- *                  P_regen/v, the service braking force)
+ *                  P_regen/v, the service braking force), from where
+ *                  braking at the deceleration a_e it gives there brings
+ *                  the train to the stretch's speed v_t at its end x_t:
+ *                  v^2 - v_t^2 >= 2 a_e (x_t - x)
  *
  * The electric share of a braking force F_b is min(F_b, F_regen, P_regen/v). */
 #include <math.h>
@@ -160,12 +163,7 @@ void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct
 	}
 	case TS_REG_COAST:
 		if (s->ebrake) {
-			/* advice: the electric brake at its limit, never more than
-			 * service braking would ask */
-			double fe = sim_electric_brake(s, INFINITY, v);
-			double need = s->su->force_brake ? s->su->brake_force_N
-							 : s->su->meff_kg * s->su->decel_mps2 - W;
-			f->Fb = fe < need ? fe : need > 0 ? need : 0;
+			f->Fb = sim_ebrake_force(s, W, v);
 			f->a = -(f->Fb + W) / s->su->meff_kg;
 			break;
 		}
@@ -176,6 +174,26 @@ void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct
 		f->a = reg == TS_REG_DWELL ? 0 : -W / s->su->meff_kg;
 		break;
 	}
+}
+
+/* Advice's brake: the electric brake at its limit at speed @v, never more
+ * than service braking would ask against the resistance @W. */
+double sim_ebrake_force(const struct ts_sim *s, double W, double v)
+{
+	double fe = sim_electric_brake(s, INFINITY, v);
+	double need = s->su->force_brake ? s->su->brake_force_N : s->su->meff_kg * s->su->decel_mps2 - W;
+	return fe < need ? fe : need > 0 ? need : 0;
+}
+
+/* Braking at that force from head position @x at speed @v, the train
+ * comes down to @v_t at @x_t if its deceleration stays as it is there:
+ * (v^2 - v_t^2) - 2 a_e (x_t - x), negative while it may still coast. */
+double sim_ebrake_due(struct ts_sim *s, double x, double v, double x_t, double v_t)
+{
+	struct fstate f;
+	double W = sim_resistance(s, x, v, &f);
+	double a = (sim_ebrake_force(s, W, v) + W) / s->su->meff_kg;
+	return v * v - v_t * v_t - 2 * a * (x_t - x);
 }
 
 double sim_electric_brake(const struct ts_sim *s, double Fb, double v)

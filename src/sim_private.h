@@ -131,6 +131,10 @@ struct ts_sim {
 	int ebrake;
 	double ebrake_floor_mps;
 	size_t floor_hit;
+	int brake_wait;       /* in a brake stretch, coasting until braking is due
+				 (sim_ebrake_due: the root G_KINK) */
+	double brake_to_m;    /* that stretch's end */
+	double brake_vt_mps;  /* the speed braking aims at there (0 into the stop) */
 	double kmin_scale;    /* the ceiling scale target_kmin was made for */
 	int end_open;         /* the current section runs through its end */
 
@@ -196,6 +200,8 @@ double sim_resistance(struct ts_sim *s, double x, double v, struct fstate *f);
 void sim_forces(struct ts_sim *s, enum ts_regime reg, double x, double v, struct fstate *f);
 /** The electric share of braking force @Fb at speed @v (N). */
 double sim_electric_brake(const struct ts_sim *s, double Fb, double v);
+double sim_ebrake_force(const struct ts_sim *s, double W, double v);
+double sim_ebrake_due(struct ts_sim *s, double x, double v, double x_t, double v_t);
 /** The effort left over at the stall speed at head position @x (N). */
 double sim_creep_margin(struct ts_sim *s, double x);
 /** The largest shortfall W - F over [@v, V] at @x (N), where into *@m. */
