@@ -2,66 +2,92 @@
  * section, stop to stop: a dynamic programme over distance on a fine grid,
  * on the model of ref_course.h, without the library's physics or solver.
  *
- * The problem (one section [s0, s1], from rest to rest; SI, E = v^2/2 in
- * J/kg, the train and line of ref_course.h: ref_model_of, ref_track_build,
- * ref_W, ref_effort):
+ * The problem (section [s0, s1], from rest to rest; SI, E = v^2/2 in J/kg;
+ * the train and line of ref_course.h: ref_model_of, ref_track_build, ref_W,
+ * ref_effort, the locked ceiling of its pieces):
  *   minimise  J = W_wheel / eta + P_aux T - eta_regen W_elec
- *   subject to T <= T_sched,  v(x) <= ceiling(x) (the locked ceiling and the
- *   train's maximum, ref_track's pieces),  m_eff dE/dx = F - F_b - W(x, v),
- *   0 <= F <= F_max(v) = ref_effort,  0 <= F_b <= F_bmax(x, v),
- *   W_wheel = int F dx,  W_elec = int min(F_b, F_regen, P_regen/v) dx,
- * F_bmax = max(m_eff b - W, 0) at a service deceleration b; with a braking
- * force F_B on every vehicle, F_B, at most max(m_eff b - W, 0) where a
- * deceleration caps it (ref_course.h's braking-force model).
+ *   subject to T <= T_sched,  v(x) <= ceiling(x),
+ *   m_eff dE/dx = F - F_b - W(x, v),  0 <= F <= F_max(v),
+ *   0 <= F_b <= F_bmax(x, v),  W_wheel = int F dx,
+ *   W_elec = int min(F_b, F_regen, P_regen/v) dx  (the electric brake first),
+ * F_bmax = max(m_eff b - W, 0) at a service deceleration b; under the
+ * braking-force model F_B, capped at max(m_eff b - W, 0) where a
+ * deceleration is given too (ref_course.h's ref_fb_decel).
  *
- * Lagrangian: for a multiplier lambda (W) minimise J + lambda T without the
- * time constraint; lambda is searched so that T(lambda) brackets T_sched,
- * and the answer at T_sched is the chord of the lower convex hull of the
- * (T, J) points between the two bracketing ones, T_a >= T_sched >= T_b:
+ * Lagrangian.  For a price of time lambda (W) the drive of least
+ * J + lambda T is found without the time constraint.  Its time falls as
+ * lambda grows; lambda is searched (bracketing by factors, then the secant
+ * in log lambda on T, every third step a bisection) for two drives a, b
+ * with T_a >= T_sched >= T_b, and the answer is the chord of the lower
+ * convex hull of the (T, J) points between them,
  *   J_up = J_a + (J_b - J_a) (T_a - T_sched) / (T_a - T_b),
- * which lies above the hull there, while every lambda bounds it below by
- * duality:  J*(T_sched) >= min (J + lambda T) - lambda T_sched = J_lo.
- * The search ends when J_up - J_lo is below REF_ECO_DUAL_RTOL J_up.
+ * above the hull there, while every lambda tried bounds it below by
+ * duality, J_lo = max (min (J + lambda T) - lambda T_sched).  The search
+ * ends when J_up - J_lo is below rtol (REF_ECO_DUAL_RTOL) of the section's
+ * energy scale; the price reported is the chord's slope.  A T_sched below
+ * the grid's fastest drive gets that drive (at_min).
  *
- * Grid.  Layers x_0 = s0 < x_1 < ... < x_N = s1: every break of ref_track's
- * pieces (a profile, a mean over the train or the ceiling changes law) is a
- * layer, each piece cut into equal steps of at most dx.  In a step the line
- * terms are those of its middle x_m (linear in x inside a piece: the step's
- * mean at a held speed), W(v) = c0 + c1 v + c2 v^2.  States: E on a uniform
- * grid k h (k >= 1 inside the section: the train never stands between the
- * stops) below a top node U_i per layer, the upper bound of what can be
- * reached and still stop:
- *   B_N = 0,  B_i = min(ceiling_i, the E from which braking at F_bmax over
- *             step i ends at B_{i+1})               (the braking envelope)
- *   U_0 = 0,  U_{i+1} = min(full effort over step i from U_i, B_{i+1})
- * so that the minimum-time drive runs on the top nodes exactly.
+ * Layers x_0 = s0 < ... < x_N = s1: every break of ref_track's pieces (a
+ * profile, a mean over the train or the ceiling changes law), each piece
+ * cut into equal steps of at most dx; the first step from rest cut again
+ * at 2^-1 ... 2^-REF_ECO_GRADE of its length (from rest the acceleration
+ * changes most in the longest time: a step of dx there put first-order
+ * errors in the time); and where the fastest drive starts braking inside
+ * a step (from holding the ceiling, or from full effort), a layer there, so
+ * that its switch is not netted into one force.  In a step the line terms
+ * are those at its middle (linear in x inside a piece: the step's mean),
+ * W(v) = c0 + c1 v + c2 v^2 from ref_W at 0, 1 and 2 m/s.
  *
- * A step (dx) under a constant force, E0 -> E1, E_m = (E0 + E1)/2 and
+ * States per layer: E = k h, k >= 1 inside the section (the train does not
+ * stand between the stops; k = 0 at both ends), below the layer's top U_i,
+ * the most the train can reach there and still stop:
+ *   B_N = 0,  B_i = min(ceiling_i, the E whence braking at F_bmax over step
+ *             i ends at B_{i+1})                    (the braking envelope)
+ *   U_0 = 0,  U_{i+1} = min(full effort over step i from U_i, B_{i+1}),
+ * so that the fastest drive runs on the tops; and fitted nodes: the curves
+ * of braking at the regenerative limit into every drop of the ceiling and
+ * into the stop (kinks of the value, which a uniform grid cuts across:
+ * first-order errors in h where the regenerative force is small), and,
+ * once a first solve has found the bracketing drives, every state of both.
+ *
+ * A step (dx) under a constant force, E0 -> E1, E_m = (E0 + E1)/2,
  * v_m = sqrt(2 E_m):  m_eff (E1 - E0) = (F - F_b - W(v_m)) dx,
- * time dt = 2 dx / (v0 + v1) (exact for a constant acceleration, and finite
- * from and to rest), traction work F dx, electric braking work
+ * time dt = 2 dx / (v0 + v1) (exact under a constant acceleration, and
+ * finite from and to rest), traction work F dx, electric braking work
  * min(F_b, F_regen, P_regen/v_m) dx.  The moves from a state:
- *   full effort, half effort, coasting, braking at the regenerative limit
- *     F_b = min(F_regen, P_regen/v, F_bmax): the force of the law at the
- *     mid-step E (one predictor step), the end E1 off the grid and the
- *     values there interpolated linearly in E between the layer's nodes;
- *     where E1 passes the ceiling the step ends holding it;
- *   holding, E1 = E0 (F = W, or F_b = -W downhill);
- *   every node of the next layer between the coasting end and full effort
- *     (partial effort) and between full service braking and the coasting
- *     end (partial braking), at most REF_ECO_LEVELS of each, evenly spaced
- *     with both ends, and the next layer's top node: the force follows from
- *     the end, and the move is kept where 0 <= F <= F_max(E_m) or
- *     0 <= F_b <= F_bmax(v_m).
- * The cost-to-go V = J + lambda T, and the time and energy to go under the
- * chosen moves (interpolated as V is), are carried backward from
- * V_N(0) = 0; the point of a lambda is (T_0(0), J_0(0)).  F_max is read
- * from a table of ref_effort every REF_ECO_HF in E.
+ *   pushes under a law: full effort F_max(v), coasting, braking at the
+ *     regenerative limit F_b = min(F_regen, P_regen/v, F_bmax): one
+ *     midpoint step (the law at the predicted mid-step E; full effort in
+ *     REF_ECO_TSUB of them where the effort has a kink, a row of its table
+ *     or a change of its limit, between the ends), ending off the grid,
+ *     where the values are interpolated linearly in E between the layer's
+ *     nodes; where E passes the ceiling the step ends holding it;
+ *   holding, E1 = E0 (F = W, or braking F_b = -W downhill);
+ *   to nodes of the next layer under the force the end asks for, kept
+ *     where 0 <= F <= F_max(E_m) or 0 <= F_b <= F_bmax(v_m): its top, its
+ *     fitted nodes, and, evenly spaced with both ends, REF_ECO_LEVELS of
+ *     its uniform nodes from full service braking up to the coasting end
+ *     (partial braking) and REF_ECO_TLEVELS from there up to full effort
+ *     (partial effort).
+ * The value to go V = J + lambda T, and the time and energy to go under
+ * the chosen moves (interpolated as V is), are carried backward from
+ * V_N(0) = 0; a lambda's point is (T, J) at the start.  F_max is read from
+ * a table of ref_effort every REF_ECO_HF in E.
  *
- * Errors: the grid's (h, dx) error is estimated by solving at two grids
- * (ref_eco_section with two ref_eco_grid); the tests state what they
- * accept.  Memory: three arrays of the widest layer, and with @keep every
- * layer's V (8 bytes a node) for the forward pass that replays the drive. */
+ * The replay (forward pass) drives from rest choosing at each layer the
+ * move of least cost to go from the state it is in, off the grid or not:
+ * a real drive of the grid's steps.  The values of a grid with
+ * interpolation are those of a drive that spreads over nearby states
+ * (each interpolation a random step between two nodes), dearer than the
+ * best real drive by a first-order amount in h; fitted to its own
+ * replayed drives, the grid holds them node to node, and the solve again
+ * reports real drives (ref_eco_section: REF_ECO_REFITS times).
+ *
+ * Errors are estimated by solving at two grids (the tests state what they
+ * accept).  Memory per node: its value in three arrays (the last lambda and
+ * the bracketing two, for the replay) and its pushes (48 bytes), 72 bytes
+ * in all: 70 MB for a million nodes (15 km of a 160 km/h train at 10 m and
+ * 1 J/kg). */
 #ifndef TRAINSIM_REF_ECO_H
 #define TRAINSIM_REF_ECO_H
 
@@ -646,7 +672,8 @@ static int eco_fit(struct ref_eco *q, size_t npath, const struct ref_eco_path *p
 			}
 		}
 	}
-	qsort(pairs, n, 2 * sizeof *pairs, eco_cmp_node);
+	if (n)
+		qsort(pairs, n, 2 * sizeof *pairs, eco_cmp_node);
 	q->EX = malloc((n ? n : 1) * sizeof *q->EX);
 	if (!q->EX) {
 		free(pairs);

@@ -31,15 +31,18 @@
 
 /* The grids (ref_eco.h): the reference is the fine one, 10 m steps and E
  * every 1 J/kg (0.033 m/s at 30 m/s); the coarse one, twice as coarse in
- * both, estimates its error.  On the sections below they agree to 0.34 %
- * at worst (the freight's Charlie - Delta) and mostly to 0.02 %, while the
- * fine grid agrees with one twice as fine again (5 m, 0.5 J/kg) to 0.03 %. */
+ * both, estimates its error.  On the sections below they agree to 0.36 %
+ * at worst (the freight's Charlie - Delta) and elsewhere to 0.03 %, while
+ * the fine grid agrees with one twice as fine again (5 m, 0.5 J/kg) to
+ * 0.05 % at worst (the same section) and elsewhere to 0.03 %. */
 static const struct ref_eco_grid grid_fine = {10.0, 1.0, 0}, grid_coarse = {20.0, 2.0, 0};
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
-/* The sanitizers make the programme about three times slower: the coarse
- * grid alone (the reference then is the coarse grid, its tolerance
- * ECO_COARSE_RTOL), the fine grid only for the closed form. */
+/* Under the sanitizers the sections run on the coarse grid alone (the
+ * reference is then the coarse grid, its tolerance ECO_COARSE_RTOL; the
+ * fine grid only for the closed form): the fine grid is three quarters of
+ * the plain run's 15 s, the sanitizers slow the programme by half again,
+ * and the coarse grid runs the same code (9 s so). */
 #define ECO_SANITIZED 1
 #else
 #define ECO_SANITIZED 0
@@ -49,17 +52,17 @@ static const struct ref_eco_grid grid_fine = {10.0, 1.0, 0}, grid_coarse = {20.0
  * reference.  Checked only with ECO_GAP_ENFORCE=1 (the solver is being
  * replaced; the lead switches it on when the new one lands). */
 #define ECO_GAP_MAX 0.02
-/* the two grids must agree to this share (0.34 % measured at worst) */
+/* the two grids must agree to this share (0.36 % measured at worst) */
 #define ECO_GRID_RTOL 0.005
-/* added to |fine - coarse| for the reference's tolerance: the share by
- * which the fine grid's answer still moved when refined further (0.03 %),
- * three times over */
+/* added to |fine - coarse| for the reference's tolerance: twice the share
+ * by which the fine grid's answer still moved when refined further
+ * (0.047 % at worst) */
 #define ECO_REF_FLOOR 0.001
 /* the coarse grid's tolerance where it stands alone (sanitizers): its
- * largest difference from the fine grid, 0.34 %, and the floor */
-#define ECO_COARSE_RTOL 0.0045
+ * largest difference from the fine grid, 0.36 %, and a tenth of a per cent */
+#define ECO_COARSE_RTOL 0.0046
 /* the fastest drive of a grid against ref_course.h's minimum-time run:
- * 3e-5 in time at worst (the first metres from rest), 1e-5 in energy */
+ * 3e-5 in time at worst (the first metres from rest), 2e-5 in energy */
 #define ECO_TMIN_RTOL 2e-4
 #define ECO_JMIN_RTOL 2e-4
 
@@ -353,6 +356,7 @@ static const struct eco_case cases[] = {
 struct eco_row {
 	char name[160];
 	double allowed_s, min_J, prod_J, prod_s, ref_J, coarse_J, tol_J, cpu_s;
+	double fast_dT, fast_dJ;  /* the fine grid's fastest drive against ref_course.h, relative */
 	int ok, prod_ok;
 	char prod_why[160];
 };
@@ -486,6 +490,8 @@ static void compare_case(const struct eco_case *c, struct eco_row *row)
 			CHECK_NEAR(rr[k]->fast.T_s, Tmin[i], 0, ECO_TMIN_RTOL, "fastest drive: time");
 			CHECK_NEAR(rr[k]->fast.J_J, Jmin[i], 0, ECO_JMIN_RTOL, "fastest drive: energy");
 		}
+		row->fast_dT = rf.fast.T_s / Tmin[i] - 1;
+		row->fast_dJ = rf.fast.J_J / Jmin[i] - 1;
 		row->ref_J = rf.J_J;
 		row->coarse_J = rc.J_J;
 		if (ECO_SANITIZED) {
@@ -548,6 +554,13 @@ static void comparison(void)
 		       cases[k].what, w->allowed_s, w->min_J / 3.6e6, prod, w->ref_J / 3.6e6,
 		       w->coarse_J / 3.6e6, w->tol_J / 3.6e6, gap, w->cpu_s);
 	}
+	double wT = 0, wJ = 0;
+	for (size_t k = 0; k < n; k++) {
+		wT = fabs(rows[k].fast_dT) > fabs(wT) ? rows[k].fast_dT : wT;
+		wJ = fabs(rows[k].fast_dJ) > fabs(wJ) ? rows[k].fast_dJ : wJ;
+	}
+	printf("# the reference's fastest drives against ref_course.h's minimum-time runs: "
+	       "time %+.2g, energy %+.2g at worst (relative)\n", wT, wJ);
 	for (size_t k = 0; k < n; k++)
 		if (!rows[k].prod_ok && rows[k].prod_why[0])
 			printf("# %s: the production solver refused it: %s\n", rows[k].name,
