@@ -12,9 +12,9 @@
  * The comparison: the production solver must never be below the reference
  * by more than the reference's grid tolerance (|fine - coarse| +
  * ECO_REF_FLOOR of it: the reference is the optimum up to its grid), and
- * the table prints the gap.  The production solver being replaced, the
- * upper bound (within ECO_GAP_MAX of the reference) is checked only with
- * ECO_GAP_ENFORCE=1 in the environment.
+ * the table prints the gap; and it must be within ECO_GAP_MAX above it
+ * (the goal is 1 %, ECO_GAP_GOAL, which the table reports section by
+ * section).
  *
  * As a tool, with arguments, it prints the reference of one section:
  *   build/tests/test_eco_ref ROUTE TRAIN SECTION SECONDS|xFACTOR [DX H]
@@ -49,9 +49,9 @@ static const struct ref_eco_grid grid_fine = {10.0, 1.0, 0}, grid_coarse = {20.0
 #endif
 
 /* The upper bound on the production solver: within this share above the
- * reference.  Checked only with ECO_GAP_ENFORCE=1 (the solver is being
- * replaced; the lead switches it on when the new one lands). */
+ * reference (2 %); the goal, reported, is 1 %. */
 #define ECO_GAP_MAX 0.02
+#define ECO_GAP_GOAL 0.01
 /* the two grids must agree to this share (0.36 % measured at worst) */
 #define ECO_GRID_RTOL 0.005
 /* added to |fine - coarse| for the reference's tolerance: twice the share
@@ -361,18 +361,9 @@ struct eco_row {
 	char prod_why[160];
 };
 
-static int gap_enforced(void)
-{
-	const char *s = getenv("ECO_GAP_ENFORCE");
-	return s && !strcmp(s, "1");
-}
-
 /* The production solver on section @i, as the timetable check runs it;
  * where it refuses the section, its reason into @why.  Every train it can
- * build it must drive; the solver of today refuses a train under the
- * braking-force model (its heuristic scales the ceiling, which only the
- * service-deceleration model allows), so a refusal fails only with
- * ECO_GAP_ENFORCE=1. */
+ * build it must drive. */
 static int production(const struct ts_route *rt, const char *train_spec, size_t i,
 		      double allowed_s, struct ts_eco_section *out, char *why, size_t nwhy)
 {
@@ -390,8 +381,7 @@ static int production(const struct ts_route *rt, const char *train_spec, size_t 
 	CHECK(st == TS_OK, "production on '%s': %s", rt->name, e.msg);
 	if (!st) {
 		st = ts_opt_eco_section(sim, rt, train, i, allowed_s, &oo, out, &e);
-		if (gap_enforced())
-			CHECK(st == TS_OK, "production on section %zu of '%s': %s", i, rt->name, e.msg);
+		CHECK(st == TS_OK, "production on section %zu of '%s': %s", i, rt->name, e.msg);
 	}
 	snprintf(why, nwhy, "%.150s", st ? e.msg : "");
 	ts_sim_free(sim);
@@ -517,13 +507,13 @@ static void compare_case(const struct eco_case *c, struct eco_row *row)
 			      "%s: the production drive takes %.4f kWh, below the optimum %.4f kWh by "
 			      "more than its tolerance %.4f kWh", row->name, es.energy_eco_J / 3.6e6,
 			      row->ref_J / 3.6e6, row->tol_J / 3.6e6);
-			if (gap_enforced())
-				CHECK(es.energy_eco_J <= row->ref_J + ECO_GAP_MAX * fabs(row->ref_J),
-				      "%s: the production drive takes %.4f kWh, %.2f %% above the optimum "
-				      "%.4f kWh (ECO_GAP_MAX %.0f %%)", row->name, es.energy_eco_J / 3.6e6,
-				      100 * (es.energy_eco_J - row->ref_J) / fabs(row->ref_J), row->ref_J / 3.6e6,
-				      100 * ECO_GAP_MAX);
+			CHECK(es.energy_eco_J <= row->ref_J + ECO_GAP_MAX * fabs(row->ref_J),
+			      "%s: the production drive takes %.4f kWh, %.2f %% above the optimum "
+			      "%.4f kWh (ECO_GAP_MAX %.0f %%)", row->name, es.energy_eco_J / 3.6e6,
+			      100 * (es.energy_eco_J - row->ref_J) / fabs(row->ref_J), row->ref_J / 3.6e6,
+			      100 * ECO_GAP_MAX);
 		}
+		ts_eco_section_release(&es);
 	}
 	free(Tmin);
 	free(Jmin);
@@ -554,6 +544,14 @@ static void comparison(void)
 		       cases[k].what, w->allowed_s, w->min_J / 3.6e6, prod, w->ref_J / 3.6e6,
 		       w->coarse_J / 3.6e6, w->tol_J / 3.6e6, gap, w->cpu_s);
 	}
+	int within_goal = 0, compared = 0;
+	for (size_t k = 0; k < n; k++)
+		if (rows[k].prod_ok && rows[k].ok) {
+			compared++;
+			within_goal += rows[k].prod_J <= rows[k].ref_J + ECO_GAP_GOAL * fabs(rows[k].ref_J);
+		}
+	printf("# within the goal of %.0f %% of the reference: %d of %d sections\n", 100 * ECO_GAP_GOAL,
+	       within_goal, compared);
 	double wT = 0, wJ = 0;
 	for (size_t k = 0; k < n; k++) {
 		wT = fabs(rows[k].fast_dT) > fabs(wT) ? rows[k].fast_dT : wT;
