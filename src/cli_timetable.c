@@ -17,7 +17,7 @@ static const char usage[] =
 	"gradients); the train is the timetable's, so --train is refused.\n"
 	"\n"
 	"  --eco                 drive each section with slack for the least energy while\n"
-	"                        arriving on time (cruise and coasting found by NLopt), and\n"
+	"                        arriving on time (the optimal drive, as driver advice), and\n"
 	"                        show two simpler ways beside it: all speeds scaled down\n"
 	"                        (linear) and cruise-then-coast (mareco); the text ends\n"
 	"                        with each section's driver advice (stretches of power,\n"

@@ -1,6 +1,6 @@
 /* opt_cobyla.h - the library's one way to NLopt (opt_cobyla.c): COBYLA,
  * derivative-free, with inequality constraints, for the one-variable
- * searches (opt.c) and the energy-efficient driver (opt_eco.c). */
+ * searches (opt.c). */
 #ifndef TRAINSIM_OPT_COBYLA_H
 #define TRAINSIM_OPT_COBYLA_H
 

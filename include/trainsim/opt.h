@@ -139,11 +139,14 @@ void ts_eco_section_release(struct ts_eco_section *s);
 
 /**
  * Drive section @i of @sim's route so that it takes at most @scheduled_s
- * with the least input energy: the optimal-control structure (full effort,
- * cruise, coast, brake) with its cruise speed and coasting point found by
- * NLopt (COBYLA) over simulations, started from the better of two
- * heuristics that are computed and reported too.  Without slack the section
- * is driven in minimum time.
+ * with the least input energy: the optimal drive of the model (full
+ * effort, holding, coasting, braking with the electric brake where it
+ * pays), found by dynamic programming over distance and speed and handed
+ * out as driver advice (@out->advice), which the simulator drives and
+ * which is tuned until it arrives within 0.01 s before @scheduled_s (or
+ * earlier, where the optimum does); beside it two baselines, reported too.
+ * Without slack the section is driven in minimum time.  @oo is not used.
+ * Release @out with ts_eco_section_release, also after a failure.
  */
 enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *route,
 				  const struct ts_train *train, size_t i, double scheduled_s,
