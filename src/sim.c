@@ -222,12 +222,26 @@ static enum ts_status cv_setup(struct ts_sim *s, struct ts_err *e)
 	return ts_ode_new(&sp, &s->ode, e);
 }
 
+/* A zeroed block of @n bytes on cache lines of its own: the states of two
+ * threads and the setup they both read never share a line, or every write
+ * of one thread's state would evict the other's copy of the setup (the
+ * runs on two threads took 12 % more processor time so).  Freed with free. */
+#define CACHE_LINE 64
+static void *calloc_lines(size_t n)
+{
+	size_t size = (n + CACHE_LINE - 1) / CACHE_LINE * CACHE_LINE;
+	void *p = aligned_alloc(CACHE_LINE, size);
+	if (p)
+		memset(p, 0, size);
+	return p;
+}
+
 /* A worker for parallel sections: a state of its own over @s's setup, with
  * its own integrator and braking-target minima (the phase state is set up
  * by each section it runs). */
 static struct ts_sim *worker_new(const struct ts_sim *s, struct ts_err *e)
 {
-	struct ts_sim *w = calloc(1, sizeof *w);
+	struct ts_sim *w = calloc_lines(sizeof *w);
 	if (!w)
 		return NULL;
 	w->su = s->su;
@@ -268,8 +282,8 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 		return ts_err_set(e, TS_ERR_INPUT,
 				  "the relative tolerance rtol %g is out of range (expected more "
 				  "than 0 and less than %g)", opts->rtol, TS_SIM_RTOL_MAX);
-	struct ts_sim *s = calloc(1, sizeof *s);
-	struct sim_setup *su = calloc(1, sizeof *su);
+	struct ts_sim *s = calloc_lines(sizeof *s);
+	struct sim_setup *su = calloc_lines(sizeof *su);
 	if (!s || !su) {
 		free(s);
 		free(su);
