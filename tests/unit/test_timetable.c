@@ -80,8 +80,9 @@ static void eco_checks(const char *file, int *infeasible_seen)
 		CHECK(r.energy_eco_J <= r.energy_minimum_J, "eco no worse than minimum time");
 		CHECK(r.eco_s <= sched + 1e-9, "%s section %zu: never late (%.3f > %.3f s)", file, i,
 		      r.eco_s, sched);
-		CHECK(r.eco_s >= sched - 1, "%s section %zu: within 1 s of the schedule (%.3f of %.3f s)",
-		      file, i, r.eco_s, sched);
+		CHECK(r.eco_s >= sched - 0.01,
+		      "%s section %zu: within 0.01 s of the schedule (%.3f of %.3f s)", file, i, r.eco_s,
+		      sched);
 		CHECK(!isgreater(r.linear_s, sched + 1e-9) && !isgreater(r.mareco_s, sched + 1e-9),
 		      "heuristics on time");
 		/* the regional service has 5 to 10 % of slack in every section: the
