@@ -44,7 +44,7 @@
 struct eco {
 	struct ts_sim *sim;
 	size_t i;
-	double scheduled_s, e_min_J;
+	double scheduled_s;
 	double v_lo, v_hi, s0, s1;
 	int evals;
 	struct ts_err *e;
@@ -465,7 +465,6 @@ enum ts_status ts_opt_eco_section(struct ts_sim *sim, const struct ts_route *rou
 		return st;
 	if (!ok)
 		return ts_err_set(e, TS_ERR_PHYSICS, "%s", q.why);
-	q.e_min_J = out->energy_minimum_J;
 	struct ts_drive fastest = TS_DRIVE_INIT;
 	out->eco = out->linear = out->mareco = fastest;
 	out->eco_s = out->minimum_s;
