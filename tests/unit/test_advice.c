@@ -326,6 +326,71 @@ static void replay_regional(void)
 	ts_timetable_free(tt);
 }
 
+/* How the simulator follows advice, on the level test line with db_425
+ * (m_eff = 114 t x 1.0484 = 119.5 t, service deceleration 0.9 m/s2, so
+ * service braking asks m_eff 0.9 - W = 107.6 kN - W; the electric brake
+ * gives min(140 kN, 2350 kW / v), more than that below v_k = 23.61 m/s,
+ * where 2350 kW / v_k = 99.53 kN = 107.6 kN - W(v_k), test_timetable):
+ *   [0, 8 km)       power up to 100 km/h
+ *   [8 km, 12 km)   hold 80 km/h: a train above a hold's speed holds the
+ *                   speed it has (sim.h), 100 km/h, never snapped down
+ *   [12 km, 14 km)  brake to 60 km/h: the electric brake at its limit, never
+ *                   more than service braking asks, so never beyond 0.9 m/s2,
+ *                   and exactly 0.9 m/s2 below v_k (85 km/h)
+ *   [14 km, 20 km)  power up to 100 km/h, and brake into the stop */
+static void follows(void)
+{
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_route *rt = NULL;
+	struct ts_stock *stock = ts_stock_open("rolling_stock");
+	struct ts_train *t = NULL;
+	struct ts_sim *sim = NULL;
+	struct ts_sim_result r;
+	memset(&r, 0, sizeof r);
+	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+	so.record = 1;
+	const struct ts_advice adv[4] = {{0, 8000, TS_ACT_POWER, 100 / 3.6},
+					 {8000, 12000, TS_ACT_HOLD, 80 / 3.6},
+					 {12000, 14000, TS_ACT_BRAKE, 60 / 3.6},
+					 {14000, 20000, TS_ACT_POWER, 100 / 3.6}};
+	struct ts_drive d = TS_DRIVE_INIT;
+	d.nadvice = 4;
+	d.advice = adv;
+	enum ts_status st = ts_route_load("tests/data/routes/flat.yaml", &rt, &e);
+	if (!st && !(st = ts_train_build(stock, "db_425", &t, &e)) &&
+	    !(st = ts_sim_new(rt, t, &so, &sim, &e)))
+		st = ts_sim_run_drive(sim, &d, &r, &e);
+	CHECK(st == TS_OK, "advice over the level line: %s", e.msg);
+	int held = 0, braked = 0, at_service = 0;
+	double lowest_hold = INFINITY, steepest = 0;
+	for (size_t k = 0; !st && k < r.ntrace; k++) {
+		const struct ts_trace_row *w = &r.trace[k];
+		if (w->s_m >= 8000 && w->s_m <= 12000) {
+			held++;
+			lowest_hold = fmin(lowest_hold, w->v_mps);
+		}
+		if (w->s_m > 12000 && w->s_m < 14000 && w->regime == TS_REG_BRAKE) {
+			braked++;
+			steepest = fmin(steepest, w->a_mps2);
+			at_service += w->v_mps < 23.61 && fabs(w->a_mps2 + 0.9) < 1e-9;
+		}
+	}
+	CHECK(held > 0 && fabs(lowest_hold - 100 / 3.6) < 1e-6,
+	      "above a hold's speed the train holds the speed it has: %.6f km/h (%d rows)",
+	      lowest_hold * 3.6, held);
+	CHECK(braked > 0 && steepest >= -0.9 - 1e-9,
+	      "the electric brake never beyond service braking: %.9f m/s2 (%d rows)", steepest,
+	      braked);
+	CHECK(at_service > 0, "below 23.61 m/s the electric brake is capped at 0.9 m/s2 (%d rows)",
+	      at_service);
+	ts_sim_result_release(&r);
+	ts_sim_free(sim);
+	ts_train_free(t);
+	ts_stock_free(stock);
+	ts_route_free(rt);
+}
+
 int main(void)
 {
 	check_traps();
@@ -343,6 +408,7 @@ int main(void)
 	of_drive();
 	csv_round_trip();
 	replay_regional();
+	follows();
 	char cmd[128];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd))
