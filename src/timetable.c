@@ -1,5 +1,5 @@
 /* timetable.c - timetable files -> struct ts_timetable.
- * Times are hh:mm:ss (or hh:mm) since midnight; each stop has an arrival
+ * Times are hh:mm:ss (or hh:mm) since midnight, hours to 47 past it; each stop has an arrival
  * (but the first), a departure or a dwell (but the last); times never go
  * backwards, and the stops are the route's stops in order. */
 #include <ctype.h>
@@ -151,7 +151,7 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 					 "the first stop '%s' has a departure, not an arrival", s->name);
 		if (!first && !a)
 			return ts_err_at(e, TS_ERR_INPUT, d->file, it->line, it->col,
-					 "stop '%s' has no 'arrive' time (required but at the first stop)",
+					 "stop '%s' has no 'arrive' time (required except at the first stop)",
 					 s->name);
 		if (lastst && (dp || dw))
 			return ts_err_at(e, TS_ERR_INPUT, d->file, (dp ? dp : dw)->line,
