@@ -1,7 +1,8 @@
 /* timetable.c - timetable files -> struct ts_timetable.
- * Times are hh:mm:ss (or hh:mm) since midnight, hours to 47 past it; each stop has an arrival
- * (but the first), a departure or a dwell (but the last); times never go
- * backwards, and the stops are the route's stops in order. */
+ * Times are hh:mm:ss (or hh:mm) since midnight, hours to 47 past it; each
+ * stop has an arrival (but the first), a departure or a dwell (but the last;
+ * neither: the route's dwell there); times never go backwards, and the stops
+ * are the route's stops in order. */
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
@@ -157,9 +158,11 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 			return ts_err_at(e, TS_ERR_INPUT, d->file, (dp ? dp : dw)->line,
 					 (dp ? dp : dw)->col,
 					 "the last stop '%s' has an arrival only", s->name);
-		if (!lastst && !dp && !dw)
+		/* neither: the route's dwell there, known at ts_timetable_bind */
+		s->dwell_from_route = !first && !lastst && !dp && !dw;
+		if (first && !dp && !dw)
 			return ts_err_at(e, TS_ERR_INPUT, d->file, it->line, it->col,
-					 "stop '%s' has neither 'depart' nor 'dwell'", s->name);
+					 "the first stop '%s' has no 'depart' time", s->name);
 		if (dp && dw)
 			return ts_err_at(e, TS_ERR_INPUT, d->file, dw->line, dw->col,
 					 "stop '%s' has both 'depart' and 'dwell'; give one", s->name);
@@ -171,6 +174,8 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 		if (a) {
 			if ((st = read_time(d, a, "arrive", &s->arrive_s, e)))
 				return st;
+			s->arrive_line = a->line;
+			s->arrive_col = a->col;
 			if (s->arrive_s <= last)
 				return ts_err_at(e, TS_ERR_INPUT, d->file, a->line, a->col,
 						 "arrival %s at '%s' is not after the previous time; "
@@ -227,6 +232,30 @@ enum ts_status ts_timetable_load(const char *path, struct ts_timetable **out, st
 	return TS_OK;
 }
 
+/* A stop without 'depart' or 'dwell' dwells as the route says there; the
+ * next arrival must then still be after that departure. */
+static enum ts_status route_dwells(struct ts_timetable *t, const struct ts_route *route,
+				  struct ts_err *e)
+{
+	for (size_t i = 1; i + 1 < t->nstops; i++) {
+		struct ts_tt_stop *s = &t->stops[i], *n = &t->stops[i + 1];
+		if (!s->dwell_from_route)
+			continue;
+		double dwell = route->stops[s->route_stop].dwell_s;
+		s->depart_s = s->arrive_s + dwell;
+		if (n->arrive_s <= s->depart_s) {
+			char dep[16];
+			ts_clock(dep, sizeof dep, s->depart_s);
+			return ts_err_at(e, TS_ERR_INPUT, t->file, n->arrive_line, n->arrive_col,
+					 "arrival at '%s' is not after the departure from '%s' at %s "
+					 "(its arrival and the route's dwell of %g s there; expected a "
+					 "later arrival, or a 'depart' or 'dwell' at '%s')",
+					 n->name, s->name, dep, dwell, s->name);
+		}
+	}
+	return TS_OK;
+}
+
 enum ts_status ts_timetable_bind(struct ts_timetable *t, const struct ts_route *route,
 				 struct ts_err *e)
 {
@@ -266,5 +295,5 @@ enum ts_status ts_timetable_bind(struct ts_timetable *t, const struct ts_route *
 				 "the timetable ends at '%s' but the route goes on to '%s' (list every "
 				 "stop of the route)", t->stops[t->nstops - 1].name,
 				 route->stops[route->nstops - 1].name);
-	return TS_OK;
+	return route_dwells(t, route, e);
 }

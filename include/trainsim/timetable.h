@@ -16,6 +16,10 @@ struct ts_tt_stop {
 	size_t route_stop;     /* index in the route (after ts_timetable_bind) */
 	double arrive_s;       /* seconds since midnight; NAN at the first stop */
 	double depart_s;       /* NAN at the last stop */
+	int arrive_line, arrive_col;  /* of the arrival time, for messages */
+	int dwell_from_route;  /* neither 'depart' nor 'dwell' given: depart_s is NAN
+				  until ts_timetable_bind sets it to the arrival plus
+				  the route's dwell there */
 };
 
 enum ts_supplement { TS_SUPP_NONE, TS_SUPP_PERCENT, TS_SUPP_MIN_PER_100KM };
@@ -38,7 +42,9 @@ struct ts_timetable {
 enum ts_status ts_timetable_load(const char *path, struct ts_timetable **out, struct ts_err *e);
 void ts_timetable_free(struct ts_timetable *t);
 
-/** Match the timetable's stops to @route's (every route stop, in order). */
+/** Match the timetable's stops to @route's (every route stop, in order),
+ * and give a stop without 'depart' or 'dwell' the route's dwell there
+ * (an error when the next arrival is then not after its departure). */
 enum ts_status ts_timetable_bind(struct ts_timetable *t, const struct ts_route *route,
 				 struct ts_err *e);
 
