@@ -291,6 +291,7 @@ static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 	ts_json_num(j, "slack_percent", 100 * slack / s->eco.minimum_s);
 	ts_json_bool(j, "feasible", slack >= 0);
 	ts_json_num(j, "missing_s", slack < 0 ? -slack : 0);
+	ts_json_num(j, "late_s", s->late_s);
 	if (tt->supplement != TS_SUPP_NONE) {
 		ts_json_num(j, "supplement_required_s", s->required_s);
 		ts_json_bool(j, "supplement_met", slack >= s->required_s);

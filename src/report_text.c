@@ -254,6 +254,10 @@ static void text_tt_section(struct ts_buf *b, const struct ts_timetable *tt,
 		ts_buf_printf(b, "  INFEASIBLE: lacks %.1f s", -slack);
 	else if (tt->supplement != TS_SUPP_NONE && slack < s->required_s)
 		ts_buf_printf(b, "  supplement short by %.1f s", s->required_s - slack);
+	/* late as the table's times show it, to the tenth of a second (an
+	 * eco drive arrives within its search's tolerance of on time) */
+	if (s->late_s >= 0.05)
+		ts_buf_printf(b, "%s late %.1f s", slack < 0 ? "," : " ", s->late_s);
 	ts_buf_printf(b, "\n");
 }
 

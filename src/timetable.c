@@ -92,10 +92,23 @@ static enum ts_status read_supplement(const struct ts_ydoc *d, const struct ts_y
 			 "such as '7 %%' or '3 min/100km', zero or more)", n->str);
 }
 
+/* a minimum dwell (timetable or stop): a time, 0 to 24 h */
+static enum ts_status read_min_dwell(const struct ts_ydoc *d, const struct ts_ynode *n,
+				     double *out, struct ts_err *e)
+{
+	enum ts_status st = ts_y_quantity(d, n, "min_dwell", TS_Q_TIME, out, e);
+	if (st)
+		return st;
+	if (*out < 0 || *out > 86400)
+		return ts_err_at(e, TS_ERR_INPUT, d->file, n->line, n->col,
+				 "min_dwell '%s' is out of range (expected 0 to 24 h)", n->str);
+	return TS_OK;
+}
+
 static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, struct ts_err *e)
 {
 	static const char *const keys[] = {"name", "source", "train", "route", "supplement",
-					   "stops", NULL};
+					   "min_dwell", "stops", NULL};
 	const struct ts_ynode *r = d->root, *n;
 	if (!r)
 		return ts_err_at(e, TS_ERR_INPUT, d->file, 1, 1,
@@ -120,6 +133,9 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 	join(t->route, sizeof t->route, d->file, buf);
 	if ((n = ts_y_get(r, "supplement")) && (st = read_supplement(d, n, t, e)))
 		return st;
+	t->min_dwell_s = NAN;
+	if ((n = ts_y_get(r, "min_dwell")) && (st = read_min_dwell(d, n, &t->min_dwell_s, e)))
+		return st;
 	const struct ts_ynode *sn;
 	if ((st = ts_y_need(d, r, "timetable", "stops", &sn, e)) ||
 	    (st = ts_y_expect(d, sn, "stops", TS_Y_SEQ, e)))
@@ -130,7 +146,8 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 	t->stops = calloc(sn->n, sizeof *t->stops);
 	if (!t->stops)
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	static const char *const skeys[] = {"name", "arrive", "depart", "dwell", NULL};
+	static const char *const skeys[] = {"name", "arrive", "depart", "dwell", "min_dwell",
+					    NULL};
 	double last = -1;
 	for (size_t i = 0; i < sn->n; i++) {
 		const struct ts_ynode *it = sn->items[i], *nn, *a, *dp, *dw;
@@ -146,7 +163,14 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 		a = ts_y_get(it, "arrive");
 		dp = ts_y_get(it, "depart");
 		dw = ts_y_get(it, "dwell");
-		s->arrive_s = s->depart_s = NAN;
+		s->arrive_s = s->depart_s = s->min_dwell_s = NAN;
+		const struct ts_ynode *md = ts_y_get(it, "min_dwell");
+		if (md && (first || lastst))
+			return ts_err_at(e, TS_ERR_INPUT, d->file, md->line, md->col,
+					 "the %s stop '%s' has no dwell, so no min_dwell (expected it "
+					 "at a stop between)", first ? "first" : "last", s->name);
+		if (md && (st = read_min_dwell(d, md, &s->min_dwell_s, e)))
+			return st;
 		if (first && a)
 			return ts_err_at(e, TS_ERR_INPUT, d->file, a->line, a->col,
 					 "the first stop '%s' has a departure, not an arrival", s->name);
@@ -233,25 +257,33 @@ enum ts_status ts_timetable_load(const char *path, struct ts_timetable **out, st
 }
 
 /* A stop without 'depart' or 'dwell' dwells as the route says there; the
- * next arrival must then still be after that departure. */
+ * next arrival must then still be after that departure.  The least a late
+ * train dwells: the stop's min_dwell, the timetable's or the route's dwell,
+ * and never more than the scheduled dwell (a train on time keeps its
+ * schedule). */
 static enum ts_status route_dwells(struct ts_timetable *t, const struct ts_route *route,
 				  struct ts_err *e)
 {
 	for (size_t i = 1; i + 1 < t->nstops; i++) {
 		struct ts_tt_stop *s = &t->stops[i], *n = &t->stops[i + 1];
-		if (!s->dwell_from_route)
-			continue;
 		double dwell = route->stops[s->route_stop].dwell_s;
-		s->depart_s = s->arrive_s + dwell;
-		if (n->arrive_s <= s->depart_s) {
-			char dep[16];
-			ts_clock(dep, sizeof dep, s->depart_s);
-			return ts_err_at(e, TS_ERR_INPUT, t->file, n->arrive_line, n->arrive_col,
-					 "arrival at '%s' is not after the departure from '%s' at %s "
-					 "(its arrival and the route's dwell of %g s there; expected a "
-					 "later arrival, or a 'depart' or 'dwell' at '%s')",
-					 n->name, s->name, dep, dwell, s->name);
+		if (s->dwell_from_route) {
+			s->depart_s = s->arrive_s + dwell;
+			if (n->arrive_s <= s->depart_s) {
+				char dep[16];
+				ts_clock(dep, sizeof dep, s->depart_s);
+				return ts_err_at(e, TS_ERR_INPUT, t->file, n->arrive_line,
+						 n->arrive_col,
+						 "arrival at '%s' is not after the departure from '%s' "
+						 "at %s (its arrival and the route's dwell of %g s "
+						 "there; expected a later arrival, or a 'depart' or "
+						 "'dwell' at '%s')", n->name, s->name, dep, dwell,
+						 s->name);
+			}
 		}
+		if (isnan(s->min_dwell_s))
+			s->min_dwell_s = isnan(t->min_dwell_s) ? dwell : t->min_dwell_s;
+		s->min_dwell_s = fmin(s->min_dwell_s, s->depart_s - s->arrive_s);
 	}
 	return TS_OK;
 }

@@ -6,10 +6,13 @@
  *   T_sch,i = arrive_{i+1} - depart_i
  * and may take, counted from when the train really left stop i,
  *   T_allowed,i = arrive_{i+1} - leave_i,
- *   leave_0 = depart_0,  leave_{i+1} = max(depart_{i+1}, leave_i + T_i + dwell_{i+1}),
- *   dwell_k = depart_k - arrive_k,
- * T_i the time the section is driven in (eco or minimum); a late train
- * keeps its dwell and leaves as soon as it may.  The supplement it must
+ *   leave_0 = depart_0,  leave_{i+1} = max(depart_{i+1}, leave_i + T_i + dwell_min,{i+1}),
+ * T_i the time the section is driven in (eco or minimum), dwell_min,k the
+ * least the train dwells at stop k (ts_tt_stop.min_dwell_s, at most its
+ * scheduled dwell depart_k - arrive_k): a late train shortens its dwell
+ * to that and leaves as soon as it may.  It arrives late by
+ *   late_i = max(0, leave_i + T_i - arrive_{i+1}),
+ * whether the delay is this section's or carried in.  The supplement it must
  * hold over its minimum time T_min,i is
  *   T_req,i = p / 100 T_min,i           (p %)
  *   T_req,i = q d_i / 100 km            (q s per 100 km, d_i its length).
@@ -32,6 +35,13 @@ void ts_timetable_check_release(struct ts_tt_check *c)
 	memset(c, 0, sizeof *c);
 }
 
+/* The least a train dwells at stop @s: its min_dwell (bound), else the
+ * scheduled dwell */
+static double min_dwell(const struct ts_tt_stop *s)
+{
+	return isnan(s->min_dwell_s) ? s->depart_s - s->arrive_s : s->min_dwell_s;
+}
+
 /* Arrival and departure clock times of a run whose section times are @run_s:
  * it departs on time, and never before the scheduled departure. */
 static void clock_times(const struct ts_timetable *tt, const double *run_s, double *arr,
@@ -41,10 +51,9 @@ static void clock_times(const struct ts_timetable *tt, const double *run_s, doub
 	arr[0] = NAN;
 	for (size_t k = 1; k < tt->nstops; k++) {
 		arr[k] = dep[k - 1] + run_s[k - 1];
-		double dwell = isnan(tt->stops[k].depart_s) ? NAN
-							    : tt->stops[k].depart_s - tt->stops[k].arrive_s;
-		dep[k] = isnan(dwell) ? NAN
-				      : fmax(tt->stops[k].depart_s, arr[k] + dwell);
+		dep[k] = isnan(tt->stops[k].depart_s)
+				 ? NAN
+				 : fmax(tt->stops[k].depart_s, arr[k] + min_dwell(&tt->stops[k]));
 	}
 }
 
@@ -87,11 +96,10 @@ static enum ts_status check_sections(struct ts_sim *sim, const struct ts_timetab
 					? tt->supplement_value * dist_m / 100e3
 					: 0;
 		c->drives[i] = s->eco.eco;
-		if (i + 1 < c->nsections) {
-			double arrive = leave + s->eco.eco_s;
-			double dwell = tt->stops[i + 1].depart_s - tt->stops[i + 1].arrive_s;
-			leave = fmax(tt->stops[i + 1].depart_s, arrive + dwell);
-		}
+		double arrive = leave + s->eco.eco_s;
+		s->late_s = fmax(0, arrive - tt->stops[i + 1].arrive_s);
+		if (i + 1 < c->nsections)
+			leave = fmax(tt->stops[i + 1].depart_s, arrive + min_dwell(&tt->stops[i + 1]));
 	}
 	return TS_OK;
 }

@@ -17,6 +17,10 @@ struct ts_tt_stop {
 	double arrive_s;       /* seconds since midnight; NAN at the first stop */
 	double depart_s;       /* NAN at the last stop */
 	int arrive_line, arrive_col;  /* of the arrival time, for messages */
+	double min_dwell_s;    /* the least a late train dwells here: after
+				  ts_timetable_bind the stop's 'min_dwell', else the
+				  timetable's, else the route's dwell, at most the
+				  scheduled dwell; NAN at the first and last stop */
 	int dwell_from_route;  /* neither 'depart' nor 'dwell' given: depart_s is NAN
 				  until ts_timetable_bind sets it to the arrival plus
 				  the route's dwell there */
@@ -32,6 +36,7 @@ struct ts_timetable {
 	char route[1024];      /* path of the route file */
 	enum ts_supplement supplement;
 	double supplement_value;  /* percent, or s per 100 km */
+	double min_dwell_s;    /* the timetable's 'min_dwell', NAN without one */
 	size_t nstops;
 	struct ts_tt_stop *stops;
 };
@@ -60,6 +65,9 @@ struct ts_tt_section {
 	double allowed_s;      /* scheduled arrival - when the train really left (later than
 				  scheduled after an infeasible section): what it may take */
 	double required_s;     /* the required running-time supplement (0 without one) */
+	double late_s;         /* the driven run's arrival after the scheduled one, from
+				  this section or carried in from an earlier one; 0 when
+				  on time or early */
 	struct ts_eco_section eco;  /* minimum_s and energy_minimum_J; with eco the eco
 				       driving and its two simpler ways beside it; without,
 				       eco_s and energy_eco_J are the minimum's, eco is
@@ -88,8 +96,9 @@ struct ts_tt_check {
 	struct ts_drive *drives;        /* [nsections]: each section's eco drive, or
 					   TS_DRIVE_INIT without eco */
 	/* The clock times at each of the nsections + 1 stops of the
-	 * minimum-time run and of the driven run: each departs on time, dwells
-	 * as the timetable says, and never departs before its scheduled time.
+	 * minimum-time run and of the driven run: each departs on time, and
+	 * from each stop at the later of its scheduled departure and its
+	 * arrival plus the stop's min_dwell_s.
 	 * The arrival at the first stop and the departure from the last are
 	 * NAN. */
 	double *minimum_arrival_s, *minimum_departure_s;
@@ -115,9 +124,10 @@ struct ts_tt_check {
  * the required supplement of @tt (a share of the minimum time, or minutes
  * per 100 km of the section), the clock times of both runs and the
  * totals; with @o->eco each section with slack driven for the least
- * energy.  The dwells at the stops are the timetable's (scheduled
- * departure - scheduled arrival): the route's own are not used and
- * @route is not changed.  Fills @out (release with
+ * energy.  A late train dwells at least each stop's min_dwell_s (set by
+ * ts_timetable_bind) and leaves at the later of that and its scheduled
+ * departure; the recorded courses dwell the scheduled dwells (scheduled
+ * departure - scheduled arrival); @route is not changed.  Fills @out (release with
  * ts_timetable_check_release, also after a failure, which leaves what was
  * done); a section the train cannot run is the simulator's error.
  */

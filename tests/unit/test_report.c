@@ -202,17 +202,24 @@ static void check_tt(const struct ts_tt_check *c, const struct ts_route *rt)
 	CHECK(!c->totals.feasible, "an infeasible section makes the timetable infeasible");
 	CHECK_NEAR(c->totals.scheduled_s, 1620, 0, 0, "600 + 60 + 960 s scheduled");
 	/* on time at Bravo, it leaves at 10:11:00 (36660 s) and may take until
-	 * 10:12:00; late at Charlie, it dwells 120 s, so Charlie - Delta may
-	 * take 37800 - (36660 + T1 + 120) = 1020 - T1 */
+	 * 10:12:00; late at Charlie by T1 - 60, it dwells only its minimum,
+	 * the route's 45 s (under the scheduled 120 s), and leaves at
+	 * 36660 + T1 + 45 (after 10:14:00 = 36840 s, as T1 > 299 s), so
+	 * Charlie - Delta may take 37800 - (36660 + T1 + 45) = 1095 - T1 */
 	double t0 = s[0].eco.minimum_s, t1 = s[1].eco.minimum_s, t2 = s[2].eco.minimum_s;
 	CHECK_NEAR(s[1].allowed_s, 60, 0, 0, "Bravo - Charlie allowed");
-	CHECK_NEAR(s[2].allowed_s, 1020 - t1, 1e-9, 0, "Charlie - Delta allowed");
+	CHECK_NEAR(s[2].allowed_s, 1095 - t1, 1e-9, 0, "Charlie - Delta allowed");
+	CHECK_NEAR(s[0].late_s, 0, 0, 0, "on time at Bravo (T0 < 600 s)");
+	CHECK_NEAR(s[1].late_s, t1 - 60, 1e-9, 0, "late at Charlie: 36660 + T1 - 36720");
+	/* 36660 + T1 + 45 + T2 is before 37800 while T1 + T2 < 1095 s */
+	CHECK(t1 + t2 < 1095, "T1 + T2 = %.1f s", t1 + t2);
+	CHECK_NEAR(s[2].late_s, 0, 0, 0, "on time at Delta");
 	CHECK(isnan(c->driven_arrival_s[0]) && isnan(c->driven_departure_s[3]),
 	      "no arrival at the first stop, no departure from the last");
 	CHECK_NEAR(c->driven_arrival_s[1], 36000 + t0, 1e-9, 0, "arrival at Bravo");
 	CHECK_NEAR(c->driven_departure_s[1], 36660, 0, 0, "departure from Bravo, on time");
-	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 120, 1e-9, 0, "departure from Charlie");
-	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 120 + t2, 1e-9, 0, "arrival at Delta");
+	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 45, 1e-9, 0, "departure from Charlie");
+	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 45 + t2, 1e-9, 0, "arrival at Delta");
 	/* the recorded run dwells as the timetable says; the route is as read */
 	const struct ts_stop_result *st = c->driven.stops;
 	CHECK(c->driven.nstops == 4, "%zu stops recorded", c->driven.nstops);
