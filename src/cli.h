@@ -152,7 +152,7 @@ struct cli_output {
 typedef enum ts_status (*cli_draw)(const char *path, const void *arg, struct ts_err *e);
 /** The most outputs of one command: summary.json, course.csv, advice.csv,
  * --csv, --advice-csv and the pictures. */
-#define CLI_MAX_OUTPUTS (5 + CLI_MAX_PLOTS)
+#define CLI_MAX_OUTPUTS (7 + CLI_MAX_PLOTS)
 /** Add @plots (@n --plot names) to @outs (*@n_outs of them): those
  * cli_in_set puts in the set of @outdir as members, the others alone. */
 void cli_add_plot_outputs(struct cli_output *outs, size_t *n_outs, const char *outdir,

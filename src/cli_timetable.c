@@ -8,7 +8,7 @@
 
 static const char usage[] =
 	"Usage: trainsim timetable FILE [--eco [--advice-csv FILE]] [--json] [--csv FILE]\n"
-	"                          [--out DIR] [--plot FILE]...\n"
+	"                          [--sections-csv FILE] [--out DIR] [--plot FILE]...\n"
 	"Check a timetable (timetables/*.yaml) section by section against the\n"
 	"technical minimum running time of its train on its route: scheduled and\n"
 	"minimum time, slack, energy; a section scheduled faster than the train can\n"
@@ -31,7 +31,11 @@ static const char usage[] =
 	"                        train with a wagon, else 0.02; 0: the physics alone)\n"
 	"  --json                one JSON object on stdout\n"
 	"  --csv FILE            the driven course (columns as `trainsim run --csv`)\n"
-	"  --out DIR             write summary.json, course.csv (with --eco advice.csv)\n"
+	"  --sections-csv FILE   the section table as CSV: from, to, scheduled_s,\n"
+	"                        allowed_s, minimum_s, driven_s, late_s,\n"
+	"                        energy_minimum_kwh, energy_driven_kwh, feasible\n"
+	"  --out DIR             write summary.json, course.csv, sections.csv (with --eco\n"
+	"                        advice.csv)\n"
 	"                        and the pictures with relative names into DIR as one set,\n"
 	"                        which replaces what DIR held only when it is whole\n"
 	"  --plot FILE           draw the time-distance graph (distance down the side, time\n"
@@ -41,12 +45,12 @@ static const char usage[] =
 	"                        a relative FILE goes into DIR\n";
 
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
-       OPT_MIN_START_ACCEL, OPT_ADVICE_CSV };
+       OPT_MIN_START_ACCEL, OPT_ADVICE_CSV, OPT_SECTIONS_CSV };
 
 struct args {
 	struct cli_common c;
 	struct ts_tt_check_opts co;
-	const char *file, *csv, *outdir, *advice_csv;
+	const char *file, *csv, *outdir, *advice_csv, *sections_csv;
 	const char *plots[CLI_MAX_PLOTS];
 	int nplots;
 };
@@ -65,6 +69,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"min-start-acceleration", required_argument, NULL, OPT_MIN_START_ACCEL},
 		{"plot", required_argument, NULL, OPT_PLOT},
 		{"advice-csv", required_argument, NULL, OPT_ADVICE_CSV},
+		{"sections-csv", required_argument, NULL, OPT_SECTIONS_CSV},
 		{NULL, 0, NULL, 0}};
 	struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -88,6 +93,9 @@ static int parse(int argc, char **argv, struct args *a)
 			break;
 		case OPT_ADVICE_CSV:
 			a->advice_csv = optarg;
+			break;
+		case OPT_SECTIONS_CSV:
+			a->sections_csv = optarg;
 			break;
 		case OPT_MIN_START_ACCEL:
 			if (cli_min_start_accel("timetable", optarg, &so->min_start_accel_mps2))
@@ -147,16 +155,19 @@ static enum ts_status draw_graph(const char *path, const void *arg, struct ts_er
 				 c->eco ? &c->driven : NULL, NULL, cli_tmps(), e);
 }
 
-/* The files of a check: course.csv, summary.json and with --eco
- * advice.csv in the set of --out, --csv, --advice-csv, and the pictures */
+/* The files of a check: course.csv, summary.json, sections.csv and with
+ * --eco advice.csv in the set of --out, --csv, --sections-csv,
+ * --advice-csv, and the pictures */
 static int write_files(const struct args *a, struct ts_outdir **od, const struct ts_buf *course,
-		       const struct ts_buf *js, const struct ts_buf *advice, const struct graph *g)
+		       const struct ts_buf *js, const struct ts_buf *advice,
+		       const struct ts_buf *sections, const struct graph *g)
 {
 	struct cli_output outs[CLI_MAX_OUTPUTS];
 	size_t n = 0;
 	if (*od) {
 		outs[n++] = (struct cli_output){"course.csv", 1, course};
 		outs[n++] = (struct cli_output){"summary.json", 1, js};
+		outs[n++] = (struct cli_output){"sections.csv", 1, sections};
 		if (a->co.eco)
 			outs[n++] = (struct cli_output){"advice.csv", 1, advice};
 	}
@@ -164,6 +175,8 @@ static int write_files(const struct args *a, struct ts_outdir **od, const struct
 		outs[n++] = (struct cli_output){a->csv, 0, course};
 	if (a->advice_csv)
 		outs[n++] = (struct cli_output){a->advice_csv, 0, advice};
+	if (a->sections_csv)
+		outs[n++] = (struct cli_output){a->sections_csv, 0, sections};
 	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
 	return cli_write_outputs(od, outs, n, draw_graph, g);
 }
@@ -183,7 +196,8 @@ int cmd_timetable(int argc, char **argv)
 	struct ts_sim *sim = NULL;
 	struct ts_tt_check chk;
 	memset(&chk, 0, sizeof chk);
-	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT;
+	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT,
+		      sections = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
 	if (ts_timetable_load(a.file, &tt, &e) || ts_route_load(tt->route, &rt, &e) ||
 	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
@@ -201,11 +215,12 @@ int cmd_timetable(int argc, char **argv)
 		ts_report_course_csv(&course, &chk.driven);
 	if (a.co.eco)
 		ts_report_advice_csv(&advice, rt, chk.drives, chk.nsections);
+	ts_report_sections_csv(&sections, rt, &chk);
 	ts_report_timetable_json(&js, tt, rt, t, &chk);
 	if (!a.c.json)
 		ts_report_timetable_text(&out, tt, rt, t, &chk);
 	struct graph g = {tt, rt, t, &chk};
-	rc = write_files(&a, &od, &course, &js, &advice, &g);
+	rc = write_files(&a, &od, &course, &js, &advice, &sections, &g);
 	if (!rc)
 		rc = cli_stdout(a.c.json ? &js : &out);
 done:
@@ -216,6 +231,7 @@ done:
 	ts_buf_release(&js);
 	ts_buf_release(&course);
 	ts_buf_release(&advice);
+	ts_buf_release(&sections);
 	ts_timetable_check_release(&chk);
 	ts_sim_free(sim);
 	ts_train_free(t);

@@ -1,8 +1,9 @@
 /* report_csv.c - the CSV tables trainsim writes: the driving course of a
  * run (`run --csv`, `timetable --csv`, course.csv of an --out set), the
- * driver advice (advice.csv) and the load and gradient tables.  Every
- * column's unit is in its name. */
+ * driver advice (advice.csv), a timetable's sections (sections.csv) and
+ * the load and gradient tables.  Every column's unit is in its name. */
 #include <math.h>
+#include <string.h>
 
 #include "trainsim/report.h"
 #include "internal.h"
@@ -45,6 +46,37 @@ void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *rt,
 			if (!ts_advice_too_short(&a[k]))
 				ts_buf_printf(b, "%zu,%.4f,%.4f,%s,%.4f\n", i + 1, a[k].from_m, a[k].to_m,
 					      ts_action_name(a[k].action), a[k].speed_mps * 3.6);
+	}
+}
+
+/* @s as one CSV field: as it is, or in double quotes (each quote doubled)
+ * when it holds a comma, a quote or a line break (RFC 4180) */
+static void csv_field(struct ts_buf *b, const char *s)
+{
+	if (!strpbrk(s, ",\"\r\n")) {
+		ts_buf_printf(b, "%s", s);
+		return;
+	}
+	ts_buf_printf(b, "\"");
+	for (; *s; s++)
+		ts_buf_printf(b, *s == '"' ? "\"\"" : "%c", *s);
+	ts_buf_printf(b, "\"");
+}
+
+void ts_report_sections_csv(struct ts_buf *b, const struct ts_route *rt,
+			    const struct ts_tt_check *c)
+{
+	ts_buf_printf(b, "from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,"
+			 "energy_minimum_kwh,energy_driven_kwh,feasible\n");
+	for (size_t i = 0; i < c->nsections && i + 1 < rt->nstops; i++) {
+		const struct ts_tt_section *s = &c->sections[i];
+		csv_field(b, rt->stops[i].name);
+		ts_buf_printf(b, ",");
+		csv_field(b, rt->stops[i + 1].name);
+		ts_buf_printf(b, ",%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%s\n", s->scheduled_s,
+			      s->allowed_s, s->eco.minimum_s, s->eco.eco_s, s->late_s,
+			      ts_kwh(s->eco.energy_minimum_J), ts_kwh(s->eco.energy_eco_J),
+			      s->scheduled_s >= s->eco.minimum_s ? "true" : "false");
 	}
 }
 

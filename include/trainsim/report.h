@@ -214,4 +214,16 @@ void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r);
 void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *route,
 			  const struct ts_drive *drives, size_t nsections);
 
+/**
+ * The sections of timetable check @c over @route as CSV (`timetable
+ * --sections-csv FILE`, sections.csv of an --out set): the header
+ * from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,
+ * energy_minimum_kwh,energy_driven_kwh,feasible, then one row per section:
+ * its stops' names (quoted as RFC 4180 where they hold a comma or a
+ * quote), the times in s (driven: the eco drive with eco, else the
+ * minimum-time one), the input energies in kWh, and true or false.
+ */
+void ts_report_sections_csv(struct ts_buf *b, const struct ts_route *route,
+			    const struct ts_tt_check *c);
+
 #endif
