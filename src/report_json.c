@@ -322,6 +322,18 @@ static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 	ts_json_close(j, '}');
 }
 
+/* A clock time as @key_s (seconds since midnight) and beside it @key as
+ * hh:mm:ss (ts_clock: hours past 23 after midnight); both null without a
+ * time */
+static void json_clock(struct ts_json *j, const char *key, double s)
+{
+	char k[64], clock[32];
+	snprintf(k, sizeof k, "%s_s", key);
+	ts_json_num(j, k, s);
+	ts_clock(clock, sizeof clock, s);
+	json_why(j, key, isfinite(s) ? clock : NULL);
+}
+
 void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *rt, const struct ts_train *t,
 			      const struct ts_tt_check *c)
@@ -357,12 +369,12 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	for (size_t k = 0; k < tt->nstops; k++) {
 		ts_json_open(&j, NULL, '{');
 		ts_json_str(&j, "name", tt->stops[k].name);
-		ts_json_num(&j, "scheduled_arrival_s", tt->stops[k].arrive_s);
-		ts_json_num(&j, "scheduled_departure_s", tt->stops[k].depart_s);
-		ts_json_num(&j, "minimum_arrival_s", c->minimum_arrival_s[k]);
-		ts_json_num(&j, "minimum_departure_s", c->minimum_departure_s[k]);
-		ts_json_num(&j, "driven_arrival_s", c->driven_arrival_s[k]);
-		ts_json_num(&j, "driven_departure_s", c->driven_departure_s[k]);
+		json_clock(&j, "scheduled_arrival", tt->stops[k].arrive_s);
+		json_clock(&j, "scheduled_departure", tt->stops[k].depart_s);
+		json_clock(&j, "minimum_arrival", c->minimum_arrival_s[k]);
+		json_clock(&j, "minimum_departure", c->minimum_departure_s[k]);
+		json_clock(&j, "driven_arrival", c->driven_arrival_s[k]);
+		json_clock(&j, "driven_departure", c->driven_departure_s[k]);
 		ts_json_close(&j, '}');
 	}
 	ts_json_close(&j, ']');

@@ -80,13 +80,16 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
  * of the eco drive and its baselines, null with a "..._why" sentence where
  * a baseline found no drive on time, and the eco drive's "advice"; the
  * supplement keys when @tt requires one), "totals" (a baseline's energy
- * null where a section's is) and "stops" with their clock times. */
+ * null where a section's is) and "stops" with their clock times, each in
+ * s since midnight ("..._s") and beside it as "hh:mm:ss"; each section's
+ * "late_s".  Keys and units: docs/FORMATS.md. */
 void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
 
 /** The text of `trainsim timetable`: one line per section (flagged
- * INFEASIBLE with the seconds it lacks, or short of its supplement; a
+ * INFEASIBLE with the seconds it lacks, or short of its supplement, and
+ * "late N s" when it arrives late by 0.05 s or more; a
  * baseline without a drive on time "-", with a note saying why), the
  * totals, the clock times at every stop, and with eco the table of the
  * driver advice of every section. */

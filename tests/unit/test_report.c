@@ -159,6 +159,39 @@ static void test_course_csv(void)
 	ts_buf_release(&b);
 }
 
+/* The section table of a check made by hand: one section whose stop
+ * names need quoting (RFC 4180: a comma, a quote doubled) */
+static void test_sections_csv(void)
+{
+	struct ts_stop stops[2] = {{0, 0, "Alpha, west"}, {1000, 0, "Bravo \"B\""}};
+	struct ts_route rt;
+	memset(&rt, 0, sizeof rt);
+	rt.nstops = 2;
+	rt.stops = stops;
+	struct ts_tt_section sec;
+	memset(&sec, 0, sizeof sec);
+	sec.scheduled_s = 100;
+	sec.allowed_s = 90;          /* left 10 s late */
+	sec.eco.minimum_s = 95;
+	sec.eco.eco_s = 95;
+	sec.late_s = 5;              /* 10 s late - 100 + 95 */
+	sec.eco.energy_minimum_J = 3.6e6;  /* 1 kWh */
+	sec.eco.energy_eco_J = 3.6e6;
+	struct ts_tt_check c;
+	memset(&c, 0, sizeof c);
+	c.nsections = 1;
+	c.sections = &sec;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_sections_csv(&b, &rt, &c);
+	CHECK_STR(b.data,
+		  "from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,energy_minimum_kwh,"
+		  "energy_driven_kwh,feasible\n"
+		  "\"Alpha, west\",\"Bravo \"\"B\"\"\",100.0000,90.0000,95.0000,95.0000,5.0000,"
+		  "1.000000,1.000000,true\n",
+		  "the sections CSV");
+	ts_buf_release(&b);
+}
+
 static void test_maxload_check(void)
 {
 	char spec[128];
@@ -401,6 +434,7 @@ int main(void)
 		test_timetable_eco_hand(t);
 	}
 	test_course_csv();
+	test_sections_csv();
 	test_maxload_check();
 	ts_train_free(t);
 	ts_stock_free(stock);
