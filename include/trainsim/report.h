@@ -80,13 +80,16 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
  * of the eco drive and its baselines, null with a "..._why" sentence where
  * a baseline found no drive on time, and the eco drive's "advice"; the
  * supplement keys when @tt requires one), "totals" (a baseline's energy
- * null where a section's is) and "stops" with their clock times. */
+ * null where a section's is) and "stops" with their clock times, each in
+ * s since midnight ("..._s") and beside it as "hh:mm:ss"; each section's
+ * "late_s".  Keys and units: docs/FORMATS.md. */
 void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *route, const struct ts_train *train,
 			      const struct ts_tt_check *c);
 
 /** The text of `trainsim timetable`: one line per section (flagged
- * INFEASIBLE with the seconds it lacks, or short of its supplement; a
+ * INFEASIBLE with the seconds it lacks, or short of its supplement, and
+ * "late N s" when it arrives late by 0.05 s or more; a
  * baseline without a drive on time "-", with a note saying why), the
  * totals, the clock times at every stop, and with eco the table of the
  * driver advice of every section. */
@@ -213,5 +216,17 @@ void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r);
  */
 void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *route,
 			  const struct ts_drive *drives, size_t nsections);
+
+/**
+ * The sections of timetable check @c over @route as CSV (`timetable
+ * --sections-csv FILE`, sections.csv of an --out set): the header
+ * from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,
+ * energy_minimum_kwh,energy_driven_kwh,feasible, then one row per section:
+ * its stops' names (quoted as RFC 4180 where they hold a comma or a
+ * quote), the times in s (driven: the eco drive with eco, else the
+ * minimum-time one), the input energies in kWh, and true or false.
+ */
+void ts_report_sections_csv(struct ts_buf *b, const struct ts_route *route,
+			    const struct ts_tt_check *c);
 
 #endif

@@ -159,6 +159,39 @@ static void test_course_csv(void)
 	ts_buf_release(&b);
 }
 
+/* The section table of a check made by hand: one section whose stop
+ * names need quoting (RFC 4180: a comma, a quote doubled) */
+static void test_sections_csv(void)
+{
+	struct ts_stop stops[2] = {{0, 0, "Alpha, west"}, {1000, 0, "Bravo \"B\""}};
+	struct ts_route rt;
+	memset(&rt, 0, sizeof rt);
+	rt.nstops = 2;
+	rt.stops = stops;
+	struct ts_tt_section sec;
+	memset(&sec, 0, sizeof sec);
+	sec.scheduled_s = 100;
+	sec.allowed_s = 90;          /* left 10 s late */
+	sec.eco.minimum_s = 95;
+	sec.eco.eco_s = 95;
+	sec.late_s = 5;              /* 10 s late - 100 + 95 */
+	sec.eco.energy_minimum_J = 3.6e6;  /* 1 kWh */
+	sec.eco.energy_eco_J = 3.6e6;
+	struct ts_tt_check c;
+	memset(&c, 0, sizeof c);
+	c.nsections = 1;
+	c.sections = &sec;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_sections_csv(&b, &rt, &c);
+	CHECK_STR(b.data,
+		  "from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,energy_minimum_kwh,"
+		  "energy_driven_kwh,feasible\n"
+		  "\"Alpha, west\",\"Bravo \"\"B\"\"\",100.0000,90.0000,95.0000,95.0000,5.0000,"
+		  "1.000000,1.000000,true\n",
+		  "the sections CSV");
+	ts_buf_release(&b);
+}
+
 static void test_maxload_check(void)
 {
 	char spec[128];
@@ -202,17 +235,24 @@ static void check_tt(const struct ts_tt_check *c, const struct ts_route *rt)
 	CHECK(!c->totals.feasible, "an infeasible section makes the timetable infeasible");
 	CHECK_NEAR(c->totals.scheduled_s, 1620, 0, 0, "600 + 60 + 960 s scheduled");
 	/* on time at Bravo, it leaves at 10:11:00 (36660 s) and may take until
-	 * 10:12:00; late at Charlie, it dwells 120 s, so Charlie - Delta may
-	 * take 37800 - (36660 + T1 + 120) = 1020 - T1 */
+	 * 10:12:00; late at Charlie by T1 - 60, it dwells only its minimum,
+	 * the route's 45 s (under the scheduled 120 s), and leaves at
+	 * 36660 + T1 + 45 (after 10:14:00 = 36840 s, as T1 > 299 s), so
+	 * Charlie - Delta may take 37800 - (36660 + T1 + 45) = 1095 - T1 */
 	double t0 = s[0].eco.minimum_s, t1 = s[1].eco.minimum_s, t2 = s[2].eco.minimum_s;
 	CHECK_NEAR(s[1].allowed_s, 60, 0, 0, "Bravo - Charlie allowed");
-	CHECK_NEAR(s[2].allowed_s, 1020 - t1, 1e-9, 0, "Charlie - Delta allowed");
+	CHECK_NEAR(s[2].allowed_s, 1095 - t1, 1e-9, 0, "Charlie - Delta allowed");
+	CHECK_NEAR(s[0].late_s, 0, 0, 0, "on time at Bravo (T0 < 600 s)");
+	CHECK_NEAR(s[1].late_s, t1 - 60, 1e-9, 0, "late at Charlie: 36660 + T1 - 36720");
+	/* 36660 + T1 + 45 + T2 is before 37800 while T1 + T2 < 1095 s */
+	CHECK(t1 + t2 < 1095, "T1 + T2 = %.1f s", t1 + t2);
+	CHECK_NEAR(s[2].late_s, 0, 0, 0, "on time at Delta");
 	CHECK(isnan(c->driven_arrival_s[0]) && isnan(c->driven_departure_s[3]),
 	      "no arrival at the first stop, no departure from the last");
 	CHECK_NEAR(c->driven_arrival_s[1], 36000 + t0, 1e-9, 0, "arrival at Bravo");
 	CHECK_NEAR(c->driven_departure_s[1], 36660, 0, 0, "departure from Bravo, on time");
-	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 120, 1e-9, 0, "departure from Charlie");
-	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 120 + t2, 1e-9, 0, "arrival at Delta");
+	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 45, 1e-9, 0, "departure from Charlie");
+	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 45 + t2, 1e-9, 0, "arrival at Delta");
 	/* the recorded run dwells as the timetable says; the route is as read */
 	const struct ts_stop_result *st = c->driven.stops;
 	CHECK(c->driven.nstops == 4, "%zu stops recorded", c->driven.nstops);
@@ -394,6 +434,7 @@ int main(void)
 		test_timetable_eco_hand(t);
 	}
 	test_course_csv();
+	test_sections_csv();
 	test_maxload_check();
 	ts_train_free(t);
 	ts_stock_free(stock);
