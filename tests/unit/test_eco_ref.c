@@ -392,9 +392,10 @@ static int production(const struct ts_route *rt, const char *train_spec, size_t 
 
 /* The allowed time of every section of timetable @tt on @r, as
  * timetable_check.c reckons it, the section times those of the eco drive
- * (on time) or, where the section is planned too fast, the minimum @Tmin:
+ * (on time) or, where the section is planned too fast, the minimum @Tmin;
+ * a late train dwells its stop's minimum dwell d_min (ts_timetable_bind):
  *   leave_0 = depart_0,  allowed_i = arrive_{i+1} - leave_i,
- *   leave_{i+1} = max(depart_{i+1}, leave_i + max(allowed_i, Tmin_i) + dwell). */
+ *   leave_{i+1} = max(depart_{i+1}, leave_i + max(allowed_i, Tmin_i) + d_min). */
 static void allowed_times(const struct ts_timetable *tt, const double *Tmin, double *allowed)
 {
 	double leave = tt->stops[0].depart_s;
@@ -403,7 +404,7 @@ static void allowed_times(const struct ts_timetable *tt, const double *Tmin, dou
 		allowed[i] = nx->arrive_s - leave;
 		double run = allowed[i] > Tmin[i] ? allowed[i] : Tmin[i];
 		if (i + 2 < tt->nstops) {
-			double dwell = nx->depart_s - nx->arrive_s, l = leave + run + dwell;
+			double l = leave + run + nx->min_dwell_s;
 			leave = nx->depart_s > l ? nx->depart_s : l;
 		}
 	}
