@@ -36,6 +36,7 @@ void ts_route_free(struct ts_route *r)
 		return;
 	free(r->gradients);
 	free(r->limits);
+	free(r->limits_other);
 	free(r->curves);
 	free(r->tunnels);
 	free(r->switches);

@@ -36,7 +36,15 @@ struct ts_route {
 	double length_m;
 	size_t ngradients, nlimits, ncurves, nstops, ntunnels, nswitches;
 	struct ts_piece *gradients;   /* gradient_permille, + uphill */
-	struct ts_piece *limits;      /* limit_mps */
+	struct ts_piece *limits;      /* limit_mps in the direction of travel: the
+					 limits marked both or up (down when reversed) */
+	/* the limits of the opposite direction (both + down, or both + up when
+	 * reversed), in this route's chainage; NULL (0) when no limit names a
+	 * direction, so both directions share limits */
+	struct ts_piece *limits_other;
+	size_t nlimits_other;
+	int reversed;                 /* 1: ts_route_reverse made this from the file's
+					 route; positions run from its last stop */
 	struct ts_span *curves;       /* radius_m */
 	struct ts_span *tunnels;      /* factor on the drag of the train's own speed
 					 (no headwind allowance inside) */
@@ -47,6 +55,19 @@ struct ts_route {
 /** Read a route file; on failure *out is NULL and @e names file:line:col. */
 enum ts_status ts_route_load(const char *path, struct ts_route **out, struct ts_err *e);
 void ts_route_free(struct ts_route *r);
+
+/**
+ * The route run the other way: every position x becomes length - x, a
+ * gradient piece [a, b) becomes [L - b, L - a) with the opposite sign,
+ * curves, tunnels and switches mirror with their values, the limits become
+ * the other direction's (limits_other, or the same limits) mirrored, the
+ * stops run backwards with their dwells, and `reversed` flips (reversing
+ * twice gives the file's route).  name and file are kept.  *out is the
+ * caller's (ts_route_free); on failure it is NULL and @e says why
+ * (TS_ERR_NOMEM, or TS_ERR_INPUT for a route that cannot be mirrored).
+ */
+enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out,
+				struct ts_err *e);
 
 /** Index of the piece holding position @s_m (binary search; 0 before the first). */
 size_t ts_route_piece_at(const struct ts_piece *p, size_t n, double s_m);

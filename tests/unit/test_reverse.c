@@ -1,0 +1,268 @@
+/* test_reverse.c - a route run the other way: ts_route_reverse of the demo
+ * line equals its hand-mirrored copy field by field, and a run over each
+ * gives the same results bit for bit; the same for Ostsachsen with its CSV
+ * profiles, mirrored here row by row as text. */
+#include "check.h"
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "trainsim/trainsim.h"
+
+static char tmpdir[64];
+
+static struct ts_route *load(const char *path)
+{
+	struct ts_route *r = NULL;
+	struct ts_err e;
+	ts_err_init(&e);
+	CHECK(ts_route_load(path, &r, &e) == TS_OK, "%s: %s", path, e.msg);
+	return r;
+}
+
+static struct ts_route *reverse(const struct ts_route *in)
+{
+	struct ts_route *r = NULL;
+	struct ts_err e;
+	ts_err_init(&e);
+	CHECK(ts_route_reverse(in, &r, &e) == TS_OK, "reverse %s: %s", in->file, e.msg);
+	return r;
+}
+
+/* Bitwise equality: both sides are the same decimal figures of the file
+ * (the hand copy) or L - x of exact integers of metres (the function), so
+ * every position and value must be the same double, not merely close. */
+static void same_pieces(const char *what, const struct ts_piece *a, size_t na,
+			const struct ts_piece *b, size_t nb)
+{
+	CHECK(na == nb, "%s: %zu pieces, the copy has %zu", what, na, nb);
+	for (size_t i = 0; i < na && i < nb; i++)
+		CHECK(a[i].from_m == b[i].from_m && a[i].value == b[i].value,
+		      "%s %zu: from %.17g value %.17g, the copy from %.17g value %.17g", what, i,
+		      a[i].from_m, a[i].value, b[i].from_m, b[i].value);
+}
+
+static void same_spans(const char *what, const struct ts_span *a, size_t na,
+		       const struct ts_span *b, size_t nb)
+{
+	CHECK(na == nb, "%s: %zu spans, the copy has %zu", what, na, nb);
+	for (size_t i = 0; i < na && i < nb; i++)
+		CHECK(a[i].from_m == b[i].from_m && a[i].to_m == b[i].to_m &&
+		      a[i].value == b[i].value && a[i].N_per_kg == b[i].N_per_kg,
+		      "%s %zu: %.17g-%.17g value %.17g, the copy %.17g-%.17g value %.17g", what, i,
+		      a[i].from_m, a[i].to_m, a[i].value, b[i].from_m, b[i].to_m, b[i].value);
+}
+
+/* Every field but file and reversed (the copy is a file's own route). */
+static void same_route(const struct ts_route *a, const struct ts_route *b)
+{
+	CHECK_STR(a->name, b->name, "name");
+	CHECK(a->length_m == b->length_m, "length %.17g, the copy %.17g", a->length_m,
+	      b->length_m);
+	same_pieces("gradient", a->gradients, a->ngradients, b->gradients, b->ngradients);
+	same_pieces("limit", a->limits, a->nlimits, b->limits, b->nlimits);
+	same_pieces("other limit", a->limits_other, a->nlimits_other, b->limits_other,
+		    b->nlimits_other);
+	same_spans("curve", a->curves, a->ncurves, b->curves, b->ncurves);
+	same_spans("tunnel", a->tunnels, a->ntunnels, b->tunnels, b->ntunnels);
+	same_spans("switch", a->switches, a->nswitches, b->switches, b->nswitches);
+	CHECK(a->nstops == b->nstops, "%zu stops, the copy %zu", a->nstops, b->nstops);
+	for (size_t i = 0; i < a->nstops && i < b->nstops; i++) {
+		CHECK_STR(a->stops[i].name, b->stops[i].name, "stop name");
+		CHECK(a->stops[i].at_m == b->stops[i].at_m &&
+		      a->stops[i].dwell_s == b->stops[i].dwell_s,
+		      "stop %zu at %.17g dwell %g, the copy at %.17g dwell %g", i, a->stops[i].at_m,
+		      a->stops[i].dwell_s, b->stops[i].at_m, b->stops[i].dwell_s);
+	}
+}
+
+/* A run over each route; the simulator sees the same doubles in the same
+ * order, so the results are the same bits (==, not a tolerance: a
+ * difference would mean the reversal or the run depends on something else
+ * than the route's figures). */
+static void same_run(const struct ts_route *a, const struct ts_route *b, const char *spec)
+{
+	struct ts_stock *stock = ts_stock_open("rolling_stock");
+	struct ts_train *train = NULL;
+	struct ts_sim *sa = NULL, *sb = NULL;
+	struct ts_sim_result ra, rb;
+	memset(&ra, 0, sizeof ra);
+	memset(&rb, 0, sizeof rb);
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_sim_opts o = TS_SIM_OPTS_INIT;
+	enum ts_status st = ts_train_build(stock, spec, &train, &e);
+	if (!st)
+		st = ts_sim_new(a, train, &o, &sa, &e);
+	if (!st)
+		st = ts_sim_run(sa, &ra, &e);
+	if (!st)
+		st = ts_sim_new(b, train, &o, &sb, &e);
+	if (!st)
+		st = ts_sim_run(sb, &rb, &e);
+	CHECK(st == TS_OK, "%s over %s: %s", spec, a->name, e.msg);
+	if (!st) {
+		const struct {
+			const char *what;
+			double a, b;
+		} f[] = {
+			{"run time", ra.run_time_s, rb.run_time_s},
+			{"running time", ra.running_time_s, rb.running_time_s},
+			{"distance", ra.distance_m, rb.distance_m},
+			{"max speed", ra.max_speed_mps, rb.max_speed_mps},
+			{"energy wheel", ra.energy_wheel_J, rb.energy_wheel_J},
+			{"energy braking", ra.energy_braking_J, rb.energy_braking_J},
+			{"energy regen", ra.energy_regen_J, rb.energy_regen_J},
+			{"energy aux", ra.energy_aux_J, rb.energy_aux_J},
+			{"energy input", ra.energy_input_J, rb.energy_input_J},
+			{"energy resistance", ra.energy_resistance_J, rb.energy_resistance_J},
+			{"energy gradient", ra.energy_gradient_J, rb.energy_gradient_J},
+			{"energy potential", ra.energy_potential_J, rb.energy_potential_J},
+		};
+		for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+			CHECK(f[i].a == f[i].b, "%s, %s: %.17g reversed, %.17g the copy", spec,
+			      f[i].what, f[i].a, f[i].b);
+		CHECK(ra.nstops == rb.nstops, "%s: stops", spec);
+		for (size_t i = 0; i < ra.nstops && i < rb.nstops; i++)
+			CHECK(ra.stops[i].arrival_s == rb.stops[i].arrival_s &&
+			      ra.stops[i].departure_s == rb.stops[i].departure_s &&
+			      ra.stops[i].position_m == rb.stops[i].position_m,
+			      "%s: stop %zu arrives %.17g, the copy %.17g", spec, i,
+			      ra.stops[i].arrival_s, rb.stops[i].arrival_s);
+	}
+	ts_sim_result_release(&ra);
+	ts_sim_result_release(&rb);
+	ts_sim_free(sa);
+	ts_sim_free(sb);
+	ts_train_free(train);
+	ts_stock_free(stock);
+}
+
+static void demo(void)
+{
+	struct ts_route *fwd = load("routes/demo.yaml");
+	struct ts_route *copy = load("tests/data/routes/demo_reversed.yaml");
+	struct ts_route *rev = fwd ? reverse(fwd) : NULL;
+	if (rev && copy) {
+		CHECK(rev->reversed == 1 && copy->reversed == 0, "reversed flags %d %d",
+		      rev->reversed, copy->reversed);
+		same_route(rev, copy);
+		/* two hand-checked figures: the bank 18-26 km at +11.5 is
+		 * 16-24 km at -11.5 (piece 7), Charlie at 42 - 27.9 = 14.1 km */
+		CHECK(rev->gradients[7].from_m == 16000 && rev->gradients[7].value == -11.5,
+		      "the bank reversed: %.17g %.17g", rev->gradients[7].from_m,
+		      rev->gradients[7].value);
+		CHECK(rev->stops[1].at_m == 14100 && rev->stops[1].dwell_s == 45, "Charlie");
+		same_run(rev, copy, "el18 + 10*wagon_4x18t");
+		same_run(rev, copy, "db_425");
+		/* reversing twice gives the file's route back */
+		struct ts_route *back = reverse(rev);
+		if (back) {
+			same_route(back, fwd);
+			CHECK(back->reversed == 0, "twice reversed is forward");
+		}
+		ts_route_free(back);
+	}
+	ts_route_free(rev);
+	ts_route_free(copy);
+	ts_route_free(fwd);
+}
+
+/* Mirror a CSV profile row by row as text: position_m rows p_0 = 0 < p_1 ...
+ * (integers of metres) with values v_i become rows L - p_{i+1} (L for the
+ * last) in reverse order, the value negated by its sign character when
+ * @negate (a gradient) or kept (a limit); comments are dropped. */
+static int mirror_csv(const char *in, const char *out, long L, int negate)
+{
+	FILE *f = fopen(in, "r");
+	if (!f)
+		return -1;
+	char line[256], header[256] = "";
+	long pos[1000];
+	char val[1000][32];
+	size_t n = 0;
+	while (fgets(line, sizeof line, f)) {
+		if (line[0] == '#' || line[0] == '\n')
+			continue;
+		if (!header[0]) {
+			snprintf(header, sizeof header, "%s", line);
+			continue;
+		}
+		char *comma = strchr(line, ',');
+		if (!comma || n >= 1000)
+			break;
+		pos[n] = strtol(line, NULL, 10);
+		snprintf(val[n], sizeof val[n], "%.*s", (int)strcspn(comma + 1, "\r\n"), comma + 1);
+		n++;
+	}
+	fclose(f);
+	FILE *g = fopen(out, "w");
+	if (!g)
+		return -1;
+	fputs(header, g);
+	for (size_t j = 0; j < n; j++) {
+		size_t i = n - 1 - j;
+		long end = i + 1 < n ? pos[i + 1] : L;
+		const char *v = val[i];
+		if (!negate || !strcmp(v, "0"))
+			fprintf(g, "%ld,%s\n", L - end, v);
+		else if (v[0] == '-')
+			fprintf(g, "%ld,%s\n", L - end, v + 1);
+		else
+			fprintf(g, "%ld,-%s\n", L - end, v);
+	}
+	fclose(g);
+	return (int)n;
+}
+
+static void ostsachsen(void)
+{
+	struct ts_route *fwd = load("routes/ostsachsen.yaml");
+	if (!fwd)
+		return;
+	/* the route's length, 101800 m, from routes/ostsachsen.yaml */
+	char a[128], b[128], y[128];
+	snprintf(a, sizeof a, "%s/g.csv", tmpdir);
+	snprintf(b, sizeof b, "%s/l.csv", tmpdir);
+	snprintf(y, sizeof y, "%s/ost_reversed.yaml", tmpdir);
+	int ng = mirror_csv("routes/ostsachsen_gradients.csv", a, 101800, 1);
+	int nl = mirror_csv("routes/ostsachsen_limits.csv", b, 101800, 0);
+	/* 286 gradient and 69 limit pieces (the route file's header) */
+	CHECK(ng == 286 && nl == 69, "mirrored %d gradient and %d limit rows", ng, nl);
+	FILE *f = fopen(y, "w");
+	if (f) {
+		fprintf(f, "name: \"%s\"\nlength: 101800 m\n"
+			   "gradients: {csv: g.csv}\nspeed_limits: {csv: l.csv}\n"
+			   "stops:\n  - {at: 0 m, name: \"%s\"}\n  - {at: 101800 m, name: \"%s\"}\n",
+			fwd->name, fwd->stops[1].name, fwd->stops[0].name);
+		fclose(f);
+	}
+	struct ts_route *copy = load(y);
+	struct ts_route *rev = reverse(fwd);
+	if (rev && copy) {
+		same_route(rev, copy);
+		same_run(rev, copy, "el18 + 10*wagon_4x18t");
+		same_run(rev, copy, "db_425");
+	}
+	ts_route_free(rev);
+	ts_route_free(copy);
+	ts_route_free(fwd);
+	unlink(a);
+	unlink(b);
+	unlink(y);
+}
+
+int main(void)
+{
+	check_traps();
+	snprintf(tmpdir, sizeof tmpdir, "/tmp/ts_reverse_XXXXXX");
+	if (!mkdtemp(tmpdir)) {
+		CHECK(0, "mkdtemp");
+		return check_done("reverse");
+	}
+	demo();
+	ostsachsen();
+	rmdir(tmpdir);
+	return check_done("reverse");
+}
