@@ -15,6 +15,7 @@
 enum {
 	OPT_STOCK = 256, OPT_GRAVITY, OPT_CURVE_MODEL, OPT_EXACT_GRADIENT, OPT_ADHESION,
 	OPT_TRACTIVE_EFFORT, OPT_JSON, OPT_HELP, OPT_TRAIN,
+	OPT_REVERSE,            /* --reverse: in the options of the commands that run a route */
 	OPT_CMD_BASE = 300,
 	CLI_OPT_END = 384       /* above every option value */
 };
@@ -42,6 +43,7 @@ struct cli_common {
 	struct ts_phys_opts phys;
 	int json;
 	int help;
+	int reverse;                  /* --reverse: the route run the other way */
 	/* given[OPT - OPT_STOCK]: option OPT was on the command line */
 	unsigned char given[CLI_OPT_END - OPT_STOCK];
 };
@@ -110,6 +112,12 @@ int cli_stdout(const struct ts_buf *b);
  * then CLI_SHIPPED_STOCK.  NULL with @e set when a --stock DIR is not a
  * directory, or out of memory.  Free with ts_stock_free. */
 struct ts_stock *cli_stock_open(const struct cli_common *c, struct ts_err *e);
+
+/** The route file @path, run the other way (ts_route_reverse) with
+ * --reverse; *@out is the caller's (ts_route_free), NULL on failure with
+ * @e set. */
+enum ts_status cli_route_open(const struct cli_common *c, const char *path,
+			      struct ts_route **out, struct ts_err *e);
 
 /** --mass-model strip|point and --rtol R into @so; a usage error printed, -1. */
 int cli_mass_model(const char *cmd, const char *arg, struct ts_sim_opts *so);

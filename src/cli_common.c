@@ -89,6 +89,21 @@ const char *cli_given_other(const struct cli_common *c, const struct option *opt
 	return NULL;
 }
 
+enum ts_status cli_route_open(const struct cli_common *c, const char *path,
+			      struct ts_route **out, struct ts_err *e)
+{
+	struct ts_route *r;
+	enum ts_status st = ts_route_load(path, &r, e);
+	*out = NULL;
+	if (st || !c->reverse) {
+		*out = st ? NULL : r;
+		return st;
+	}
+	st = ts_route_reverse(r, out, e);
+	ts_route_free(r);
+	return st;
+}
+
 int cli_fail(const struct ts_err *e)
 {
 	fprintf(stderr, "trainsim: %s\n", e->msg[0] ? e->msg : "unknown error");
@@ -192,6 +207,13 @@ static int parse_adhesion(const char *cmd, const char *arg, struct ts_adhesion *
 int cli_common_option(struct cli_common *c, int opt, const char *arg)
 {
 	switch (opt) {
+	case OPT_REVERSE:
+		if (c->reverse) {
+			cli_usage(c->cmd, "--reverse given twice (it turns the route once)");
+			return -1;
+		}
+		c->reverse = 1;
+		return 1;
 	case OPT_STOCK:
 		if (!arg[0]) {
 			cli_usage(c->cmd, "--stock needs a directory (the name is empty)");

@@ -29,6 +29,7 @@ const struct option cli_dyn_options[] = {
 	{"seed", required_argument, NULL, OPT_SEED},
 	{"wavelengths", required_argument, NULL, OPT_WAVEBAND},
 	{"route", required_argument, NULL, OPT_ROUTE},
+	{"reverse", no_argument, NULL, OPT_REVERSE},
 	{"from", required_argument, NULL, OPT_FROM},
 	{"to", required_argument, NULL, OPT_TO},
 	{"bin", required_argument, NULL, OPT_BIN},
@@ -264,6 +265,9 @@ int cli_dyn_parse(const char *cmd, const char *usage, int argc, char **argv, str
 	}
 	if (optind < argc)
 		return cli_usage(cmd, "unexpected argument '%s'", argv[optind]);
+	if (a->c.reverse && !a->route && !a->c.help)
+		return cli_usage(cmd, "--reverse needs a run along a route (--route FILE), which it "
+				      "runs the other way");
 	if (a->c.help)
 		fputs(usage, stdout);
 	return 0;

@@ -10,8 +10,8 @@
 static const char maxload_usage[] =
 	"Usage: trainsim maxload --train LOCOS --wagon ID --speed V --gradient G [--radius R]\n"
 	"                        [--start]\n"
-	"       trainsim maxload --train LOCOS --wagon ID --route FILE [--min-speed V]\n"
-	"                        [--max-time T]\n"
+	"       trainsim maxload --train LOCOS --wagon ID --route FILE [--reverse]\n"
+	"                        [--min-speed V] [--max-time T]\n"
 	"       trainsim maxload --train LOCOS --wagon ID --gradients G,G,...\n"
 	"                        --speeds V,V,... [--radius R] [--csv FILE]\n"
 	"                        [--plot FILE]...\n"
@@ -87,6 +87,7 @@ static const struct option opts[] = {
 	{"gradient", required_argument, NULL, OPT_GRADIENT},
 	{"radius", required_argument, NULL, OPT_RADIUS},
 	{"route", required_argument, NULL, OPT_ROUTE},
+	{"reverse", no_argument, NULL, OPT_REVERSE},
 	{"min-speed", required_argument, NULL, OPT_MIN_SPEED},
 	{"max-time", required_argument, NULL, OPT_MAX_TIME},
 	{"xtol", required_argument, NULL, OPT_XTOL},
@@ -282,6 +283,8 @@ int cmd_maxload(int argc, char **argv)
 			return cli_usage("maxload", "--%s does not apply to maxload; it applies to a "
 						    "bank in `trainsim maxgrade`",
 					 cli_option_name(opts, bank[i]));
+	if (a.c.reverse && !a.route)
+		return cli_usage("maxload", "--reverse needs --route (it runs the route the other way)");
 	if (a.ngrads || a.nspeeds)
 		return maxload_table(&a);
 	if (a.csv || a.nplots)
@@ -326,7 +329,7 @@ int cmd_maxload(int argc, char **argv)
 		st = ts_opt_maxload_steady(stock, a.c.train_spec, a.wagon, &a.c.phys, a.speed,
 					   a.gradient, a.radius, &a.oo, &r, &e);
 	} else {
-		st = ts_route_load(a.route, &route, &e);
+		st = cli_route_open(&a.c, a.route, &route, &e);
 		a.so.min_speed_mps = a.min_speed;
 		if (!st)
 			st = ts_opt_maxload_route(stock, a.c.train_spec, a.wagon, route, &a.so,
@@ -374,6 +377,10 @@ int cmd_maxgrade(int argc, char **argv)
 		return cli_usage("maxgrade", "--gradient does not apply to maxgrade, which finds the "
 					     "gradient; it applies to `trainsim maxload` and `trainsim "
 					     "forces`");
+	if (a.c.reverse)
+		return cli_usage("maxgrade", "--reverse does not apply to maxgrade, which climbs a "
+					     "bank of its own; it applies along a route (`trainsim "
+					     "maxload --route`, `trainsim run`)");
 	if (a.route)
 		return cli_usage("maxgrade", "--route does not apply to maxgrade, which climbs a bank "
 					     "of its own (--length); it applies to `trainsim maxload` "

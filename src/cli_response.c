@@ -10,7 +10,7 @@
 static const char response_usage[] =
 	"Usage: trainsim response --vehicle ID --speed V PROFILE [--distance D]\n"
 	"                         [--model 1dof|2dof] [--json] [--csv FILE]\n"
-	"       trainsim response --route FILE --train SPEC [--vehicle ID] PROFILE\n"
+	"       trainsim response --route FILE [--reverse] --train SPEC [--vehicle ID] PROFILE\n"
 	"                         [--from KM] [--to KM] [--bin L] [--model 1dof|2dof]\n"
 	"                         [--json] [--csv FILE]\n"
 	"The dynamic wheel loads of a vehicle's suspended body (seed 7.4.2, 7.4.3)\n"
@@ -45,6 +45,7 @@ static const char response_usage[] =
 	"does; the vehicle is --vehicle ID (or the first vehicle of the train with a\n"
 	"suspension block), placed in the train, and its body is integrated from\n"
 	"the first stop at rest over the profile met at the run's s(t), v(t), a(t).\n"
+	"  --reverse              the route run the other way (as `trainsim run --reverse`)\n"
 	"  --from KM, --to KM     the stretch reported (default the whole run, within\n"
 	"                         a CSV profile)\n"
 	"  --bin L                loads per stretch of L (default 1000 m), edges at\n"
@@ -374,6 +375,7 @@ static void run_report(struct ts_buf *b, const struct cli_dyn *a, const struct t
 		ts_json_init(&j, b);
 		ts_json_open(&j, NULL, '{');
 		ts_json_str(&j, "route", rt->name);
+		ts_report_direction(&j, rt);
 		ts_json_str(&j, "train", t->spec);
 		ts_json_str(&j, "vehicle", veh->id);
 		ts_json_str(&j, "model", a->dof2 ? "2dof" : "1dof");
@@ -395,6 +397,9 @@ static void run_report(struct ts_buf *b, const struct cli_dyn *a, const struct t
 		ts_json_close(&j, '}');
 	} else {
 		ts_buf_printf(b, "route          %s\n", rt->name);
+		if (rt->reversed)
+			ts_buf_printf(b, "direction      reverse (positions: the reversed chainage, "
+				      "%.3f km - the route's)\n", rt->length_m / 1000);
 		ts_buf_printf(b, "train          %s\n", t->spec);
 		ts_buf_printf(b, "vehicle        %s, %s model, front wheelset %.2f m behind the "
 				  "head\n", veh->id, a->dof2 ? "2-DOF" : "1-DOF", behind);
@@ -440,7 +445,7 @@ static int response_run(struct cli_dyn *a)
 	int rc = 0;
 	a->so.phys = a->c.phys;
 	a->so.record = 1;
-	if (ts_route_load(a->route, &rt, &e) || !(stock = cli_stock_open(&a->c, &e)) ||
+	if (cli_route_open(&a->c, a->route, &rt, &e) || !(stock = cli_stock_open(&a->c, &e)) ||
 	    ts_train_build(stock, a->c.train_spec, &t, &e) || ts_sim_new(rt, t, &a->so, &sim, &e) ||
 	    ts_sim_run(sim, &res, &e)) {
 		if (!e.status)

@@ -8,7 +8,7 @@
 #include "cli.h"
 
 static const char usage[] =
-	"Usage: trainsim run --route FILE --train SPEC [--adhesion A]\n"
+	"Usage: trainsim run --route FILE [--reverse] --train SPEC [--adhesion A]\n"
 	"                    [--mass-model strip|point] [--rtol R] [--load-transfer]\n"
 	"                    [--dynamics [--vehicle ID] [--wavelength L]...] [--json]\n"
 	"                    [--csv FILE] [--out DIR] [--plot FILE]... [--advice FILE]\n"
@@ -25,6 +25,9 @@ static const char usage[] =
  * compilers must take */
 static const char usage_options[] =
 	"  --route FILE          route file (routes/*.yaml)\n"
+	"  --reverse             run the route the other way, from its last stop to its\n"
+	"                        first (gradients change sign, the limits marked down);\n"
+	"                        positions are then the reversed chainage, length - x\n"
 	"  --train SPEC          vehicles from the stock: 'el18 + 10*wagon_4x18t' (a term\n"
 	"                        may be a vehicle or train file, as for `trainsim forces`)\n"
 	"  --stock DIR           a directory of vehicle files searched before rolling_stock/\n"
@@ -123,6 +126,7 @@ static int parse(int argc, char **argv, struct args *a)
 	static const struct option opts[] = {
 		CLI_COMMON_OPTIONS,
 		{"route", required_argument, NULL, OPT_ROUTE},
+		{"reverse", no_argument, NULL, OPT_REVERSE},
 		{"mass-model", required_argument, NULL, OPT_MASS_MODEL},
 		{"rtol", required_argument, NULL, OPT_RTOL},
 		{"csv", required_argument, NULL, OPT_CSV},
@@ -372,7 +376,7 @@ int cmd_run(int argc, char **argv)
 	struct ts_outdir *od = NULL;
 	static struct dyn_report dyn;
 	memset(&dyn, 0, sizeof dyn);
-	if (ts_route_load(a.route, &rt, &e) || (a.advice && ts_advice_load(a.advice, rt, &adv, &e)) ||
+	if (cli_route_open(&a.c, a.route, &rt, &e) || (a.advice && ts_advice_load(a.advice, rt, &adv, &e)) ||
 	    !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build(stock, a.c.train_spec, &t, &e) ||
 	    (a.so.phys.load_transfer && ts_pitch_check_load_transfer(t, &e)) ||

@@ -7,8 +7,8 @@
 #include "cli.h"
 
 static const char usage[] =
-	"Usage: trainsim timetable FILE [--eco [--advice-csv FILE]] [--json] [--csv FILE]\n"
-	"                          [--out DIR] [--plot FILE]...\n"
+	"Usage: trainsim timetable FILE [--reverse] [--eco [--advice-csv FILE]] [--json]\n"
+	"                          [--csv FILE] [--out DIR] [--plot FILE]...\n"
 	"Check a timetable (timetables/*.yaml) section by section against the\n"
 	"technical minimum running time of its train on its route: scheduled and\n"
 	"minimum time, slack, energy; a section scheduled faster than the train can\n"
@@ -16,6 +16,8 @@ static const char usage[] =
 	"without --eco (--curve-model and --exact-gradient on the route's curves and\n"
 	"gradients); the train is the timetable's, so --train is refused.\n"
 	"\n"
+	"  --reverse             run the timetable's route the other way (as `trainsim run\n"
+	"                        --reverse`); its stops are then in the reversed order\n"
 	"  --eco                 drive each section with slack for the least energy while\n"
 	"                        arriving on time (the optimal drive, as driver advice), and\n"
 	"                        show two simpler ways beside it: all speeds scaled down\n"
@@ -57,6 +59,7 @@ static int parse(int argc, char **argv, struct args *a)
 {
 	static const struct option opts[] = {
 		CLI_COMMON_OPTIONS,
+		{"reverse", no_argument, NULL, OPT_REVERSE},
 		{"eco", no_argument, NULL, OPT_ECO},
 		{"csv", required_argument, NULL, OPT_CSV},
 		{"out", required_argument, NULL, OPT_OUT},
@@ -185,7 +188,7 @@ int cmd_timetable(int argc, char **argv)
 	memset(&chk, 0, sizeof chk);
 	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
-	if (ts_timetable_load(a.file, &tt, &e) || ts_route_load(tt->route, &rt, &e) ||
+	if (ts_timetable_load(a.file, &tt, &e) || cli_route_open(&a.c, tt->route, &rt, &e) ||
 	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) ||
 	    ts_sim_new(rt, t, &a.co.sim, &sim, &e) ||

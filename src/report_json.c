@@ -216,6 +216,16 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 	ts_json_close(j, ']');
 }
 
+/* A reversed run says so, and the length that turns its positions (the
+ * reversed chainage) back into the route's: route_m = length_m - x. */
+void ts_report_direction(struct ts_json *j, const struct ts_route *rt)
+{
+	if (!rt->reversed)
+		return;
+	ts_json_str(j, "direction", "reverse");
+	ts_json_num(j, "route_length_m", rt->length_m);
+}
+
 void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
 			const struct ts_sim_opts *o, const struct ts_sim_result *r,
 			const struct ts_run_dynamics *d, const struct ts_advice_plan *adv)
@@ -224,6 +234,7 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 	ts_json_init(&j, b);
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "route", rt->name);
+	ts_report_direction(&j, rt);
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
 	if (adv)
@@ -330,6 +341,7 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "timetable", tt->name);
 	ts_json_str(&j, "route", rt->name);
+	ts_report_direction(&j, rt);
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
 	ts_json_str(&j, "energy_input_is", ts_report_diesel(t) ? "fuel" : "pantograph");

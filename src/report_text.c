@@ -174,6 +174,9 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 	char a[32];
 	hms(a, sizeof a, r->run_time_s);
 	ts_buf_printf(b, "route          %s\n", rt->name);
+	if (rt->reversed)
+		ts_buf_printf(b, "direction      reverse (positions: the reversed chainage, %.3f km "
+			      "- the route's)\n", rt->length_m / 1000);
 	ts_buf_printf(b, "train          %s (%.1f t, %.1f m)\n", t->spec, t->mass_kg / 1000,
 		      t->length_m);
 	ts_buf_printf(b, "run time       %s (%.1f s), moving %.1f s\n", a, r->run_time_s,
@@ -304,8 +307,11 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 			      const struct ts_route *rt, const struct ts_train *t,
 			      const struct ts_tt_check *c)
 {
-	ts_buf_printf(b, "timetable  %s\nroute      %s\ntrain      %s\n\n", tt->name, rt->name,
-		      t->spec);
+	ts_buf_printf(b, "timetable  %s\nroute      %s\n", tt->name, rt->name);
+	if (rt->reversed)
+		ts_buf_printf(b, "direction  reverse (positions: the reversed chainage, %.3f km - "
+			      "the route's)\n", rt->length_m / 1000);
+	ts_buf_printf(b, "train      %s\n\n", t->spec);
 	ts_buf_printf(b, "%-10s %-10s %9s %9s %8s %7s %10s", "from", "to", "sched s", "min s",
 		      "slack s", "slack%", "min kWh");
 	if (c->eco)

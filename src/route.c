@@ -208,23 +208,66 @@ static void dir_of(const char *path, char *buf, size_t len)
 		buf[0] = '\0';
 }
 
-/* A piecewise profile: a list of {from, KEY} or {csv: FILE}. */
+/* The direction of a limit entry: DIR_BOTH without the key, or a placed
+ * error for a value that is not up, down or both. */
+enum { DIR_ANY, DIR_UP, DIR_DOWN, DIR_BOTH };
+static enum ts_status direction_of(const struct ts_ydoc *d, const struct ts_ynode *it,
+				   int *dir, struct ts_err *e)
+{
+	static const char *const names[] = {"up", "down", "both"};
+	const struct ts_ynode *dn = ts_y_get(it, "direction");
+	*dir = DIR_BOTH;
+	if (!dn)
+		return TS_OK;
+	char v[32];
+	enum ts_status st = ts_y_string(d, dn, "direction", v, sizeof v, e);
+	if (st)
+		return st;
+	for (int k = 0; k < 3; k++)
+		if (!strcmp(v, names[k])) {
+			*dir = DIR_UP + k;
+			return TS_OK;
+		}
+	const char *dym = ts_did_you_mean(v, names, 3);
+	if (dym)
+		return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
+				 "direction '%s' is not up, down or both (did you mean '%s'?)", v,
+				 dym);
+	return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
+			 "direction '%s' is not up, down or both (up: the route's own direction "
+			 "of chainage, down: the reverse)", v);
+}
+
+/* Whether any entry of the list @n names a direction. */
+static int has_direction(const struct ts_ynode *n)
+{
+	if (n->kind != TS_Y_SEQ)
+		return 0;
+	for (size_t i = 0; i < n->n; i++)
+		if (n->items[i]->kind == TS_Y_MAP && ts_y_get(n->items[i], "direction"))
+			return 1;
+	return 0;
+}
+
+/* A piecewise profile: a list of {from, KEY} or {csv: FILE}.  @dir is
+ * DIR_ANY (gradients: no direction key), or DIR_UP / DIR_DOWN (limits:
+ * the entries of that direction and of both, checked as one profile). */
 static enum ts_status read_profile(const struct ts_ydoc *d, const struct ts_ynode *n,
 				   const char *what, const char *vkey, enum ts_quantity q,
-				   const struct csvprof *cp, struct ts_piece **out, size_t *nout,
-				   struct ts_err *e)
+				   const struct csvprof *cp, int dir, struct ts_piece **out,
+				   size_t *nout, struct ts_err *e)
 {
 	enum ts_status st;
 	if (n->kind == TS_Y_MAP) {
 		static const char *const keys[] = {"csv", NULL};
 		const struct ts_ynode *c;
-		char file[512], dir[512], path[1100];
+		char file[512], fdir[512], path[1100];
 		if ((st = ts_y_keys(d, n, what, keys, e)) ||
 		    (st = ts_y_need(d, n, what, "csv", &c, e)) ||
 		    (st = ts_y_string(d, c, "csv", file, sizeof file, e)))
 			return st;
-		dir_of(d->file, dir, sizeof dir);
-		snprintf(path, sizeof path, "%s%s", file[0] == '/' ? "" : dir, file);
+		dir_of(d->file, fdir, sizeof fdir);
+		snprintf(path, sizeof path, "%s%s", file[0] == '/' ? "" : fdir, file);
 		struct ts_err sub;
 		ts_err_init(&sub);
 		st = read_csv(path, cp, out, nout, &sub);
@@ -241,12 +284,20 @@ static enum ts_status read_profile(const struct ts_ydoc *d, const struct ts_ynod
 				 "%s is empty (expected at least one section from 0 km)", what);
 	if ((st = alloc_n((void **)out, n->n, sizeof **out, e)))
 		return st;
-	const char *keys[] = {"from", vkey, NULL};
-	for (size_t i = 0; i < n->n; i++) {
-		const struct ts_ynode *it = n->items[i];
+	const char *keys[] = {"from", vkey, dir == DIR_ANY ? NULL : "direction", NULL};
+	const char *dname = dir == DIR_DOWN ? " (direction down)" : "";
+	size_t i = 0;                        /* entries kept */
+	const struct ts_ynode *prev = NULL;  /* the last kept */
+	for (size_t k = 0; k < n->n; k++) {
+		const struct ts_ynode *it = n->items[k];
 		struct ts_piece *p = &(*out)[i];
+		int idir = DIR_BOTH;
 		if ((st = ts_y_keys(d, it, what, keys, e)) ||
-		    (st = ts_y_req_quantity(d, it, what, "from", TS_Q_LENGTH, 0, &p->from_m, e)))
+		    (dir != DIR_ANY && (st = direction_of(d, it, &idir, e))))
+			return st;
+		if (dir != DIR_ANY && idir != DIR_BOTH && idir != dir)
+			continue;
+		if ((st = ts_y_req_quantity(d, it, what, "from", TS_Q_LENGTH, 0, &p->from_m, e)))
 			return st;
 		const struct ts_ynode *vn;
 		if ((st = ts_y_need(d, it, what, vkey, &vn, e)) ||
@@ -255,17 +306,18 @@ static enum ts_status read_profile(const struct ts_ydoc *d, const struct ts_ynod
 		const struct ts_ynode *fn = ts_y_get(it, "from");
 		if (i == 0 && p->from_m != 0)
 			return ts_err_at(e, TS_ERR_INPUT, d->file, fn->line, fn->col,
-					 "the first %s section must start at 0 km, not %s", what, fn->str);
+					 "the first %s section%s must start at 0 km, not %s", what,
+					 dname, fn->str);
 		if (i > 0 && !(p->from_m > (*out)[i - 1].from_m))
 			return ts_err_at(e, TS_ERR_INPUT, d->file, fn->line, fn->col,
 					 "%s section from %s does not start after the previous one "
-					 "from %s (sections must be sorted and not overlap)", what,
-					 fn->str, ts_y_get(n->items[i - 1], "from")->str);
+					 "from %s%s (sections must be sorted and not overlap)", what,
+					 fn->str, ts_y_get(prev, "from")->str, dname);
 		if (i > 0 && too_close(p->from_m, (*out)[i - 1].from_m))
 			return ts_err_at(e, TS_ERR_INPUT, d->file, fn->line, fn->col,
 					 "%s section from %s starts less than 1 mm after the previous "
 					 "one from %s " RES_WHY, what, fn->str,
-					 ts_y_get(n->items[i - 1], "from")->str);
+					 ts_y_get(prev, "from")->str);
 		if (q == TS_Q_PERMILLE && !ts_units_in_range(p->value, -100, 100))
 			return ts_err_at(e, TS_ERR_INPUT, d->file, vn->line, vn->col,
 					 "gradient '%s' is out of range (expected -100 to 100 permille)",
@@ -278,8 +330,12 @@ static enum ts_status read_profile(const struct ts_ydoc *d, const struct ts_ynod
 			return ts_err_at(e, TS_ERR_INPUT, d->file, vn->line, vn->col,
 					 "limit '%s' is less than the resolution of speeds, 1e-6 m/s "
 					 "(expected at least 0.0000036 km/h)", vn->str);
-		*nout = i + 1;
+		*nout = ++i;
+		prev = it;
 	}
+	if (i == 0)
+		return ts_err_at(e, TS_ERR_INPUT, d->file, n->line, n->col,
+				 "%s has no section%s (expected at least one from 0 km)", what, dname);
 	return TS_OK;
 }
 
@@ -428,7 +484,20 @@ static enum ts_status check_pieces(const struct ts_ydoc *d, const struct ts_ynod
 {
 	if (p[n - 1].from_m < length_m && !too_close(length_m, p[n - 1].from_m))
 		return TS_OK;
-	const struct ts_ynode *at = list->kind == TS_Y_SEQ ? list->items[n - 1] : list;
+	const struct ts_ynode *at = list;
+	/* the entry of the last piece (of its direction, for limits): the
+	 * last one from there */
+	for (size_t k = list->kind == TS_Y_SEQ ? list->n : 0; k-- > 0;) {
+		const struct ts_ynode *fn = ts_y_get(list->items[k], "from");
+		double x;
+		struct ts_err ig;
+		ts_err_init(&ig);
+		if (fn && !ts_y_quantity(d, fn, "from", TS_Q_LENGTH, &x, &ig) &&
+		    x == p[n - 1].from_m) {
+			at = list->items[k];
+			break;
+		}
+	}
 	char a[32], b[32];
 	fmt_km(a, sizeof a, p[n - 1].from_m);
 	fmt_km(b, sizeof b, length_m);
@@ -461,10 +530,13 @@ static enum ts_status read_route(const struct ts_ydoc *d, struct ts_route *r, st
 	const struct ts_ynode *gn, *ln, *sn;
 	if ((st = ts_y_need(d, root, "route", "gradients", &gn, e)) ||
 	    (st = read_profile(d, gn, "gradients", "gradient", TS_Q_PERMILLE, &csv_gradient,
-			       &r->gradients, &r->ngradients, e)) ||
+			       DIR_ANY, &r->gradients, &r->ngradients, e)) ||
 	    (st = ts_y_need(d, root, "route", "speed_limits", &ln, e)) ||
-	    (st = read_profile(d, ln, "speed_limits", "limit", TS_Q_SPEED, &csv_limit, &r->limits,
-			       &r->nlimits, e)) ||
+	    (st = read_profile(d, ln, "speed_limits", "limit", TS_Q_SPEED, &csv_limit, DIR_UP,
+			       &r->limits, &r->nlimits, e)) ||
+	    (has_direction(ln) &&
+	     (st = read_profile(d, ln, "speed_limits", "limit", TS_Q_SPEED, &csv_limit, DIR_DOWN,
+				&r->limits_other, &r->nlimits_other, e))) ||
 	    (st = ts_y_need(d, root, "route", "stops", &sn, e)) ||
 	    (st = read_stops(d, sn, r, e)))
 		return st;
@@ -508,7 +580,10 @@ static enum ts_status read_route(const struct ts_ydoc *d, struct ts_route *r, st
 				 "20000 km)", r->stops[r->nstops - 1].name, at->str);
 	}
 	if ((st = check_pieces(d, gn, "gradient", r->gradients, r->ngradients, r->length_m, e)) ||
-	    (st = check_pieces(d, ln, "speed limit", r->limits, r->nlimits, r->length_m, e)))
+	    (st = check_pieces(d, ln, "speed limit", r->limits, r->nlimits, r->length_m, e)) ||
+	    (r->limits_other && (st = check_pieces(d, ln, "speed limit (direction down)",
+						   r->limits_other, r->nlimits_other,
+						   r->length_m, e))))
 		return st;
 	if (r->ncurves && (st = check_inside(d, cn, "curves", r->curves[0].from_m,
 					     r->curves[r->ncurves - 1].to_m, r->length_m, e)))

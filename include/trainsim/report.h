@@ -26,6 +26,10 @@
 /** "vehicle_files": {"ID": "FILE", ...}: the file each vehicle of @t was
  * read from, in train order, each vehicle once, into the open object @j. */
 void ts_report_vehicle_files(struct ts_json *j, const struct ts_train *t);
+/** On a reversed route (ts_route_reverse) the keys "direction": "reverse"
+ * and "route_length_m" (m; a position x of the run is the route's own
+ * chainage route_length_m - x); nothing on a route run its own way. */
+void ts_report_direction(struct ts_json *j, const struct ts_route *rt);
 
 /** "warnings": [...]: the @n sentences @w (a JSON list, empty when @n is
  * 0), into the open object @j. */

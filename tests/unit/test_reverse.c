@@ -253,6 +253,36 @@ static void ostsachsen(void)
 	unlink(y);
 }
 
+/* Limits per direction (tests/data/routes/limit_direction.yaml): 100 km/h,
+ * from 3 to 6 km 60 km/h up and 40 km/h down.  Forward: the up list;
+ * reversed (L = 10 km): the down list mirrored, [3, 6) -> [10 - 6, 10 - 3)
+ * = [4, 7) km at 40 km/h, and the up list kept as the other direction's. */
+static void directions(void)
+{
+	struct ts_route *r = load("tests/data/routes/limit_direction.yaml");
+	if (!r)
+		return;
+	const struct ts_piece up[] = {{0, 100 / 3.6}, {3000, 60 / 3.6}, {6000, 100 / 3.6}};
+	const struct ts_piece down[] = {{0, 100 / 3.6}, {3000, 40 / 3.6}, {6000, 100 / 3.6}};
+	const struct ts_piece rdown[] = {{0, 100 / 3.6}, {4000, 40 / 3.6}, {7000, 100 / 3.6}};
+	const struct ts_piece rup[] = {{0, 100 / 3.6}, {4000, 60 / 3.6}, {7000, 100 / 3.6}};
+	/* 100/3.6 is how the unit table converts km/h: the same double */
+	same_pieces("up limits", r->limits, r->nlimits, up, 3);
+	same_pieces("down limits", r->limits_other, r->nlimits_other, down, 3);
+	struct ts_route *rev = reverse(r);
+	if (rev) {
+		same_pieces("reversed limits", rev->limits, rev->nlimits, rdown, 3);
+		same_pieces("reversed other limits", rev->limits_other, rev->nlimits_other, rup, 3);
+	}
+	ts_route_free(rev);
+	/* no direction anywhere: no other list (the demo line) */
+	struct ts_route *demo = load("routes/demo.yaml");
+	if (demo)
+		CHECK(!demo->limits_other && demo->nlimits_other == 0, "demo: one list of limits");
+	ts_route_free(demo);
+	ts_route_free(r);
+}
+
 int main(void)
 {
 	check_traps();
@@ -263,6 +293,7 @@ int main(void)
 	}
 	demo();
 	ostsachsen();
+	directions();
 	rmdir(tmpdir);
 	return check_done("reverse");
 }
