@@ -171,6 +171,15 @@ static int write_files(const struct args *a, struct ts_outdir **od, const struct
 	return cli_write_outputs(od, outs, n, draw_graph, g);
 }
 
+/* The timetable's route, run the other way with --reverse or the file's
+ * own `direction: reverse` */
+static enum ts_status open_route(struct args *a, const struct ts_timetable *tt,
+				 struct ts_route **rt, struct ts_err *e)
+{
+	a->c.reverse |= tt->reverse;
+	return cli_route_open(&a->c, tt->route, rt, e);
+}
+
 int cmd_timetable(int argc, char **argv)
 {
 	struct args a;
@@ -188,7 +197,7 @@ int cmd_timetable(int argc, char **argv)
 	memset(&chk, 0, sizeof chk);
 	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
-	if (ts_timetable_load(a.file, &tt, &e) || cli_route_open(&a.c, tt->route, &rt, &e) ||
+	if (ts_timetable_load(a.file, &tt, &e) || open_route(&a, tt, &rt, &e) ||
 	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) ||
 	    ts_sim_new(rt, t, &a.co.sim, &sim, &e) ||

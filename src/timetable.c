@@ -91,10 +91,31 @@ static enum ts_status read_supplement(const struct ts_ydoc *d, const struct ts_y
 			 "such as '7 %%' or '3 min/100km', zero or more)", n->str);
 }
 
+/* direction: forward (the route's own way, the default) or reverse (the
+ * route run the other way, as --reverse) */
+static enum ts_status read_direction(const struct ts_ydoc *d, const struct ts_ynode *n,
+				     struct ts_timetable *t, struct ts_err *e)
+{
+	static const char *const names[] = {"forward", "reverse"};
+	char v[32];
+	enum ts_status st = ts_y_string(d, n, "direction", v, sizeof v, e);
+	if (st)
+		return st;
+	for (int k = 0; k < 2; k++)
+		if (!strcmp(v, names[k])) {
+			t->reverse = k;
+			return TS_OK;
+		}
+	const char *dym = ts_did_you_mean(v, names, 2);
+	return ts_err_at(e, TS_ERR_INPUT, d->file, n->line, n->col,
+			 "direction '%s' is not forward or reverse%s%s%s", v,
+			 dym ? " (did you mean '" : "", dym ? dym : "", dym ? "'?)" : "");
+}
+
 static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, struct ts_err *e)
 {
-	static const char *const keys[] = {"name", "source", "train", "route", "supplement",
-					   "stops", NULL};
+	static const char *const keys[] = {"name", "source", "train", "route", "direction",
+					   "supplement", "stops", NULL};
 	const struct ts_ynode *r = d->root, *n;
 	if (!r)
 		return ts_err_at(e, TS_ERR_INPUT, d->file, 1, 1,
@@ -117,6 +138,8 @@ static enum ts_status read_tt(const struct ts_ydoc *d, struct ts_timetable *t, s
 	    (st = ts_y_string(d, n, "route", buf, sizeof buf, e)))
 		return st;
 	join(t->route, sizeof t->route, d->file, buf);
+	if ((n = ts_y_get(r, "direction")) && (st = read_direction(d, n, t, e)))
+		return st;
 	if ((n = ts_y_get(r, "supplement")) && (st = read_supplement(d, n, t, e)))
 		return st;
 	const struct ts_ynode *sn;

@@ -26,6 +26,8 @@ struct ts_timetable {
 	char train[512];       /* a spec, or the path of a train file */
 	int train_line, train_col;  /* of the spec's first character, for messages */
 	char route[1024];      /* path of the route file */
+	int reverse;           /* direction: reverse, the route run the other way
+				  (ts_route_reverse before ts_timetable_bind) */
 	enum ts_supplement supplement;
 	double supplement_value;  /* percent, or s per 100 km */
 	size_t nstops;
