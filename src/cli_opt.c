@@ -353,6 +353,10 @@ int cmd_maxload(int argc, char **argv)
 		ts_report_maxload_json(&b, &q, &r);
 	else
 		ts_report_maxload_text(&b, &q, &r);
+	/* the text's last line: the run to check it with runs the same way */
+	if (!a.c.json && route && route->reversed)
+		ts_buf_printf(&b, "direction          reverse: the route run the other way (check "
+				  "with `trainsim run --reverse`)\n");
 	rc = cli_stdout(&b);
 	ts_buf_release(&b);
 done:
