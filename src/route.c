@@ -41,6 +41,7 @@ void ts_route_free(struct ts_route *r)
 	free(r->tunnels);
 	free(r->switches);
 	free(r->stops);
+	free(r->passes);
 	free(r);
 }
 

@@ -1,6 +1,7 @@
-/* route_reverse.c - a route run the other way, in its own mirrored
- * chainage x' = L - x: profiles flip piece by piece, spans and stops mirror
- * and reverse their order, gradients change sign. */
+/* route_reverse.c - a route as a train runs it: the other way, in its own
+ * mirrored chainage x' = L - x (profiles flip piece by piece, spans and
+ * stops mirror and reverse their order, gradients change sign), or over
+ * part of it, serving some of its stops and passing the others. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -98,9 +99,97 @@ enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out
 		r->stops[j].at_m = L - r->stops[j].at_m;
 	}
 	r->nstops = in->nstops;
+	if (in->npasses) {
+		r->passes = calloc(in->npasses, sizeof *r->passes);
+		if (!r->passes) {
+			st = ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+			goto fail;
+		}
+		for (size_t j = 0; j < in->npasses; j++) {
+			r->passes[j] = in->passes[in->npasses - 1 - j];
+			r->passes[j].at_m = L - r->passes[j].at_m;
+		}
+		r->npasses = in->npasses;
+	}
 	*out = r;
 	return TS_OK;
 fail:
 	ts_route_free(r);
 	return st;
+}
+
+size_t ts_route_stop_index(const struct ts_route *r, const char *name)
+{
+	size_t k = 0;
+	while (k < r->nstops && strcmp(r->stops[k].name, name))
+		k++;
+	return k;
+}
+
+/* @n elements of @size bytes from @in in a new array (NULL for none);
+ * *@failed set when out of memory */
+static void *dup_array(const void *in, size_t n, size_t size, int *failed)
+{
+	if (!n)
+		return NULL;
+	void *p = malloc(n * size);
+	if (p)
+		memcpy(p, in, n * size);
+	else
+		*failed = 1;
+	return p;
+}
+
+enum ts_status ts_route_serve(const struct ts_route *in, size_t first, size_t last,
+			      const unsigned char *serve, struct ts_route **out, struct ts_err *e)
+{
+	*out = NULL;
+	if (!(first < last && last < in->nstops))
+		return ts_err_set(e, TS_ERR_INPUT,
+				  "route '%s' has no stops %zu to %zu to run between (expected "
+				  "a first stop before a last one of its %zu)", in->name, first + 1,
+				  last + 1, in->nstops);
+	struct ts_route *r = calloc(1, sizeof *r);
+	if (!r)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	*r = *in;
+	int failed = 0;
+	r->gradients = dup_array(in->gradients, in->ngradients, sizeof *in->gradients, &failed);
+	r->limits = dup_array(in->limits, in->nlimits, sizeof *in->limits, &failed);
+	r->limits_other = dup_array(in->limits_other, in->nlimits_other, sizeof *in->limits,
+				    &failed);
+	r->curves = dup_array(in->curves, in->ncurves, sizeof *in->curves, &failed);
+	r->tunnels = dup_array(in->tunnels, in->ntunnels, sizeof *in->tunnels, &failed);
+	r->switches = dup_array(in->switches, in->nswitches, sizeof *in->switches, &failed);
+	size_t n = last - first + 1;
+	r->nstops = r->npasses = 0;
+	r->stops = calloc(n, sizeof *r->stops);
+	r->passes = calloc(n + in->npasses, sizeof *r->passes);
+	if (failed || !r->stops || !r->passes) {
+		ts_route_free(r);
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	}
+	/* the stops between in order, each served or passed; the passes of
+	 * @in that lie between them merged in by position */
+	double a = in->stops[first].at_m, b = in->stops[last].at_m;
+	size_t q = 0;
+	while (q < in->npasses && in->passes[q].at_m <= a)
+		q++;
+	for (size_t k = first; k <= last; k++) {
+		const struct ts_stop *s = &in->stops[k];
+		for (; q < in->npasses && in->passes[q].at_m < s->at_m && in->passes[q].at_m < b; q++)
+			r->passes[r->npasses++] = in->passes[q];
+		if (k == first || k == last || !serve || serve[k]) {
+			r->stops[r->nstops++] = *s;
+		} else {
+			r->passes[r->npasses] = *s;
+			r->passes[r->npasses++].dwell_s = 0;
+		}
+	}
+	if (!r->npasses) {
+		free(r->passes);
+		r->passes = NULL;
+	}
+	*out = r;
+	return TS_OK;
 }

@@ -50,6 +50,11 @@ struct ts_route {
 					 (no headwind allowance inside) */
 	struct ts_span *switches;     /* extra resistance_permille (or N_per_kg) */
 	struct ts_stop *stops;
+	/* stops of the file's route that this run passes without stopping
+	 * (ts_route_serve), strictly between its first and last stop, in
+	 * running order, dwell 0; none (0, NULL) for a route as read */
+	size_t npasses;
+	struct ts_stop *passes;
 };
 
 /** Read a route file; on failure *out is NULL and @e names file:line:col. */
@@ -68,6 +73,21 @@ void ts_route_free(struct ts_route *r);
  */
 enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out,
 				struct ts_err *e);
+
+/**
+ * The route as a train runs it that serves only some of its stops: from stop
+ * @first to stop @last of @in (indices into in->stops, first < last), stopping
+ * at stop k where @serve[k] is non-zero (@serve: in->nstops flags, first and
+ * last always served; NULL: every stop between), and passing the others,
+ * which become passes (with the passes of @in between the two).  Profiles,
+ * length, chainage and direction are @in's, whole.  *out is the caller's
+ * (ts_route_free); on failure it is NULL and @e says why.
+ */
+enum ts_status ts_route_serve(const struct ts_route *in, size_t first, size_t last,
+			      const unsigned char *serve, struct ts_route **out, struct ts_err *e);
+
+/** Index of @name among @r's stops (exact), or r->nstops when it has none. */
+size_t ts_route_stop_index(const struct ts_route *r, const char *name);
 
 /** Index of the piece holding position @s_m (binary search; 0 before the first). */
 size_t ts_route_piece_at(const struct ts_piece *p, size_t n, double s_m);
