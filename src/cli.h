@@ -16,6 +16,7 @@ enum {
 	OPT_STOCK = 256, OPT_GRAVITY, OPT_CURVE_MODEL, OPT_EXACT_GRADIENT, OPT_ADHESION,
 	OPT_TRACTIVE_EFFORT, OPT_JSON, OPT_HELP, OPT_TRAIN,
 	OPT_REVERSE,            /* --reverse: in the options of the commands that run a route */
+	OPT_FROM_STOP, OPT_TO_STOP, OPT_STOPS, /* --from STOP, --to STOP: of those that run part of one */
 	OPT_CMD_BASE = 300,
 	CLI_OPT_END = 384       /* above every option value */
 };
@@ -44,6 +45,10 @@ struct cli_common {
 	int json;
 	int help;
 	int reverse;                  /* --reverse: the route run the other way */
+	const char *from, *to;        /* --from STOP, --to STOP: the run between two of
+					 its stops (NULL: the first, the last) */
+	const char *stops;            /* --stops A,B,C: the stops served, the others
+					 between passed (NULL: every one) */
 	/* given[OPT - OPT_STOCK]: option OPT was on the command line */
 	unsigned char given[CLI_OPT_END - OPT_STOCK];
 };
@@ -114,7 +119,10 @@ int cli_stdout(const struct ts_buf *b);
 struct ts_stock *cli_stock_open(const struct cli_common *c, struct ts_err *e);
 
 /** The route file @path, run the other way (ts_route_reverse) with
- * --reverse; *@out is the caller's (ts_route_free), NULL on failure with
+ * --reverse, from --from to --to (ts_route_serve; default the first and the
+ * last of --stops, or of the route), stopping at the stops of --stops (or
+ * at every one) and passing the others; the stops named in the direction
+ * of travel; *@out is the caller's (ts_route_free), NULL on failure with
  * @e set. */
 enum ts_status cli_route_open(const struct cli_common *c, const char *path,
 			      struct ts_route **out, struct ts_err *e);
@@ -178,6 +186,7 @@ int cli_write_outputs(struct ts_outdir **od, const struct cli_output *outs, size
 
 int cmd_forces(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_timetable_build(int argc, char **argv);
 int cmd_maxload(int argc, char **argv);
 int cmd_maxgrade(int argc, char **argv);
 int cmd_timetable(int argc, char **argv);

@@ -89,17 +89,131 @@ const char *cli_given_other(const struct cli_common *c, const struct option *opt
 	return NULL;
 }
 
+/* The stop --@opt names on @r, or an error that says which there are */
+static enum ts_status find_stop(const struct ts_route *r, const char *opt, const char *name,
+				size_t *k, struct ts_err *e)
+{
+	if ((*k = ts_route_stop_index(r, name)) < r->nstops)
+		return TS_OK;
+	const char *names[256];
+	size_t n = r->nstops < 256 ? r->nstops : 256;
+	for (size_t i = 0; i < n; i++)
+		names[i] = r->stops[i].name;
+	const char *dym = ts_did_you_mean(name, names, n);
+	char list[600] = "";
+	for (size_t i = 0, len = 0; i < n && len + 80 < sizeof list; i++)
+		len += (size_t)snprintf(list + len, sizeof list - len, "%s'%s'", i ? ", " : "",
+					names[i]);
+	if (dym)
+		return ts_err_set(e, TS_ERR_INPUT, "--%s '%s': route '%s' (%s) has no stop of that "
+				  "name (did you mean '%s'?)", opt, name, r->name, r->file, dym);
+	return ts_err_set(e, TS_ERR_INPUT, "--%s '%s': route '%s' (%s) has no stop of that name "
+			  "(expected one of %s)", opt, name, r->name, r->file, list);
+}
+
+/* --from, --to and --stops on @r (in its direction of travel): the run
+ * between the two, serving the stops listed */
+static enum ts_status route_part(const struct cli_common *c, const struct ts_route *r,
+				 struct ts_route **out, struct ts_err *e)
+{
+	size_t a = 0, b = r->nstops - 1, lo = r->nstops, hi = 0, prev = 0;
+	enum ts_status st;
+	unsigned char *serve = NULL;
+	if (c->stops) {
+		if (!(serve = calloc(r->nstops, 1)))
+			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+		size_t nlisted = 0;
+		for (const char *p = c->stops; ; p++) {
+			const char *q = strchr(p, ',');
+			size_t len = q ? (size_t)(q - p) : strlen(p), k;
+			char name[64];
+			if (len >= sizeof name)
+				len = sizeof name - 1;
+			memcpy(name, p, len);
+			name[len] = '\0';
+			if ((st = find_stop(r, "stops", name, &k, e))) {
+				free(serve);
+				return st;
+			}
+			if (nlisted && k <= prev) {
+				free(serve);
+				return ts_err_set(e, TS_ERR_INPUT,
+						  "--stops: '%s' comes %s '%s' on route '%s' run %s "
+						  "(expected the stops in the order the train meets "
+						  "them)", name, k == prev ? "again after" : "before",
+						  r->stops[prev].name, r->name,
+						  r->reversed ? "the other way (--reverse)" : "its own way");
+			}
+			serve[k] = 1;
+			prev = k;
+			lo = nlisted++ ? lo : k;
+			hi = k;
+			if (!q)
+				break;
+			p = q;
+		}
+		if (nlisted < 2 && !c->from && !c->to) {
+			free(serve);
+			return ts_err_set(e, TS_ERR_INPUT, "--stops '%s' names one stop (expected at "
+					  "least two, or --from and --to)", c->stops);
+		}
+		a = lo;
+		b = hi;
+	}
+	if ((c->from && (st = find_stop(r, "from", c->from, &a, e))) ||
+	    (c->to && (st = find_stop(r, "to", c->to, &b, e))))
+		goto done;
+	if (a == b) {
+		st = ts_err_set(e, TS_ERR_INPUT, "--from and --to are both '%s' on route '%s' "
+				"(expected two different stops)", r->stops[a].name, r->name);
+		goto done;
+	}
+	if (a > b) {
+		st = ts_err_set(e, TS_ERR_INPUT,
+				"--from '%s' comes after --to '%s' on route '%s' run %s (%s is "
+				"stop %zu, %s stop %zu of %zu; expected %s)", r->stops[a].name,
+				r->stops[b].name, r->name, r->reversed ? "the other way (--reverse)"
+								       : "its own way",
+				r->stops[a].name, a + 1, r->stops[b].name, b + 1, r->nstops,
+				r->reversed ? "them the other way round, or no --reverse"
+					    : "them the other way round, or --reverse to run from "
+					      "its last stop towards its first");
+		goto done;
+	}
+	if (serve && (lo < a || hi > b)) {
+		size_t k = lo < a ? lo : hi;
+		st = ts_err_set(e, TS_ERR_INPUT, "--stops: '%s' is not between --from '%s' and --to "
+				"'%s' (expected the stops served on the way)", r->stops[k].name,
+				r->stops[a].name, r->stops[b].name);
+		goto done;
+	}
+	st = ts_route_serve(r, a, b, serve, out, e);
+done:
+	free(serve);
+	return st;
+}
+
 enum ts_status cli_route_open(const struct cli_common *c, const char *path,
 			      struct ts_route **out, struct ts_err *e)
 {
 	struct ts_route *r;
 	enum ts_status st = ts_route_load(path, &r, e);
 	*out = NULL;
-	if (st || !c->reverse) {
-		*out = st ? NULL : r;
+	if (st)
 		return st;
+	if (c->reverse) {
+		struct ts_route *rev;
+		st = ts_route_reverse(r, &rev, e);
+		ts_route_free(r);
+		if (st)
+			return st;
+		r = rev;
 	}
-	st = ts_route_reverse(r, out, e);
+	if (!c->from && !c->to && !c->stops) {
+		*out = r;
+		return TS_OK;
+	}
+	st = route_part(c, r, out, e);
 	ts_route_free(r);
 	return st;
 }
@@ -213,6 +327,31 @@ int cli_common_option(struct cli_common *c, int opt, const char *arg)
 			return -1;
 		}
 		c->reverse = 1;
+		return 1;
+	case OPT_STOPS:
+		if (c->stops) {
+			cli_usage(c->cmd, "--stops given twice (list every stop served in one)");
+			return -1;
+		}
+		if (!arg[0] || arg[0] == ',' || arg[strlen(arg) - 1] == ',' || strstr(arg, ",,")) {
+			cli_usage(c->cmd, "--stops '%s' has an empty name (expected names such as "
+				  "'A,B,C')", arg);
+			return -1;
+		}
+		c->stops = arg;
+		return 1;
+	case OPT_FROM_STOP:
+	case OPT_TO_STOP:
+		if (opt == OPT_FROM_STOP ? c->from : c->to) {
+			cli_usage(c->cmd, "--%s given twice", opt == OPT_FROM_STOP ? "from" : "to");
+			return -1;
+		}
+		if (!arg[0]) {
+			cli_usage(c->cmd, "--%s needs a stop's name (the name is empty)",
+				  opt == OPT_FROM_STOP ? "from" : "to");
+			return -1;
+		}
+		*(opt == OPT_FROM_STOP ? &c->from : &c->to) = arg;
 		return 1;
 	case OPT_STOCK:
 		if (!arg[0]) {

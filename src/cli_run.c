@@ -8,7 +8,8 @@
 #include "cli.h"
 
 static const char usage[] =
-	"Usage: trainsim run --route FILE [--reverse] --train SPEC [--adhesion A]\n"
+	"Usage: trainsim run --route FILE [--reverse] [--from STOP] [--to STOP] [--stops A,B]\n"
+	"                    --train SPEC [--adhesion A]\n"
 	"                    [--mass-model strip|point] [--rtol R] [--load-transfer]\n"
 	"                    [--dynamics [--vehicle ID] [--wavelength L]...] [--json]\n"
 	"                    [--csv FILE] [--out DIR] [--plot FILE]... [--advice FILE]\n"
@@ -28,6 +29,13 @@ static const char usage_options[] =
 	"  --reverse             run the route the other way, from its last stop to its\n"
 	"                        first (gradients change sign, the limits marked down);\n"
 	"                        positions are then the reversed chainage, length - x\n"
+	"  --from STOP, --to STOP   run from stop STOP, or to it (default: the first, the\n"
+	"                        last), stopping at every stop between; named as the\n"
+	"                        train meets them (with --reverse, from the far end)\n"
+	"  --stops A,B,C         stop only at these (in running order; --from and --to\n"
+	"                        default to the first and the last), passing the route's\n"
+	"                        other stops between at line speed; the stop table gives\n"
+	"                        each passing time and speed\n"
 	"  --train SPEC          vehicles from the stock: 'el18 + 10*wagon_4x18t' (a term\n"
 	"                        may be a vehicle or train file, as for `trainsim forces`)\n"
 	"  --stock DIR           a directory of vehicle files searched before rolling_stock/\n"
@@ -127,6 +135,9 @@ static int parse(int argc, char **argv, struct args *a)
 		CLI_COMMON_OPTIONS,
 		{"route", required_argument, NULL, OPT_ROUTE},
 		{"reverse", no_argument, NULL, OPT_REVERSE},
+		{"from", required_argument, NULL, OPT_FROM_STOP},
+		{"to", required_argument, NULL, OPT_TO_STOP},
+		{"stops", required_argument, NULL, OPT_STOPS},
 		{"mass-model", required_argument, NULL, OPT_MASS_MODEL},
 		{"rtol", required_argument, NULL, OPT_RTOL},
 		{"csv", required_argument, NULL, OPT_CSV},

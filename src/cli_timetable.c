@@ -8,6 +8,8 @@
 
 static const char usage[] =
 	"Usage: trainsim timetable FILE [--reverse] [--eco [--advice-csv FILE]] [--json]\n"
+	"       trainsim timetable build ... (a timetable from the minimum running time;\n"
+	"                        see `trainsim timetable build --help`)\n"
 	"                          [--csv FILE] [--sections-csv FILE] [--out DIR] [--plot FILE]...\n"
 	"Check a timetable (timetables/*.yaml) section by section against the\n"
 	"technical minimum running time of its train on its route: scheduled and\n"
@@ -184,17 +186,25 @@ static int write_files(const struct args *a, struct ts_outdir **od, const struct
 	return cli_write_outputs(od, outs, n, draw_graph, g);
 }
 
-/* The timetable's route, run the other way with --reverse or the file's
- * own `direction: reverse` */
-static enum ts_status open_route(struct args *a, const struct ts_timetable *tt,
+/* The route the timetable runs (ts_timetable_route: the other way with
+ * --reverse, the file's `direction: reverse` or its stops' order; over the
+ * stops it lists, passing the others), its stops bound */
+static enum ts_status open_route(const struct args *a, struct ts_timetable *tt,
 				 struct ts_route **rt, struct ts_err *e)
 {
-	a->c.reverse |= tt->reverse;
-	return cli_route_open(&a->c, tt->route, rt, e);
+	struct ts_route *file;
+	enum ts_status st = ts_route_load(tt->route, &file, e);
+	if (st)
+		return st;
+	st = ts_timetable_route(tt, file, a->c.reverse, rt, e);
+	ts_route_free(file);
+	return st;
 }
 
 int cmd_timetable(int argc, char **argv)
 {
+	if (argc > 1 && !strcmp(argv[1], "build"))
+		return cmd_timetable_build(argc - 1, argv + 1);
 	struct args a;
 	int rc = parse(argc, argv, &a);
 	if (rc || a.c.help)
@@ -212,7 +222,7 @@ int cmd_timetable(int argc, char **argv)
 		      sections = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
 	if (ts_timetable_load(a.file, &tt, &e) || open_route(&a, tt, &rt, &e) ||
-	    ts_timetable_bind(tt, rt, &e) || !(stock = cli_stock_open(&a.c, &e)) ||
+	    !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) ||
 	    ts_sim_new(rt, t, &a.co.sim, &sim, &e) ||
 	    /* --out waits here for another run writing DIR, and stages the set */

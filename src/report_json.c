@@ -303,7 +303,7 @@ static void json_tt_section(struct ts_json *j, const struct ts_timetable *tt,
 	ts_json_bool(j, "feasible", slack >= 0);
 	ts_json_num(j, "missing_s", slack < 0 ? -slack : 0);
 	ts_json_num(j, "late_s", s->late_s);
-	if (tt->supplement != TS_SUPP_NONE) {
+	if (tt->has_supplement) {
 		ts_json_num(j, "supplement_required_s", s->required_s);
 		ts_json_bool(j, "supplement_met", slack >= s->required_s);
 	}
@@ -387,6 +387,23 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 		json_clock(&j, "minimum_departure", c->minimum_departure_s[k]);
 		json_clock(&j, "driven_arrival", c->driven_arrival_s[k]);
 		json_clock(&j, "driven_departure", c->driven_departure_s[k]);
+		ts_json_close(&j, '}');
+	}
+	ts_json_close(&j, ']');
+	ts_json_open(&j, "passes", '[');
+	for (size_t k = 0; k < c->npasses; k++) {
+		const struct ts_tt_pass_check *p = &c->passes[k];
+		ts_json_open(&j, NULL, '{');
+		ts_json_str(&j, "name", p->name);
+		ts_json_str(&j, "section_from", rt->stops[p->section].name);
+		ts_json_num(&j, "position_m", p->position_m);
+		json_clock(&j, "scheduled_pass", p->scheduled_s);
+		json_clock(&j, "earliest_pass", p->earliest_s);
+		json_clock(&j, "minimum_pass", p->minimum_s);
+		json_clock(&j, "driven_pass", p->driven_s);
+		ts_json_num(&j, "minimum_speed_kmh", ts_kmh(p->minimum_speed_mps));
+		ts_json_num(&j, "driven_speed_kmh", ts_kmh(p->driven_speed_mps));
+		ts_json_num(&j, "late_s", p->late_s);
 		ts_json_close(&j, '}');
 	}
 	ts_json_close(&j, ']');

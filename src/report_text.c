@@ -255,7 +255,7 @@ static void text_tt_section(struct ts_buf *b, const struct ts_timetable *tt,
 			      s->eco.eco_method ? s->eco.eco_method : "");
 	if (slack < 0)
 		ts_buf_printf(b, "  INFEASIBLE: lacks %.1f s", -slack);
-	else if (tt->supplement != TS_SUPP_NONE && slack < s->required_s)
+	else if (tt->has_supplement && slack < s->required_s)
 		ts_buf_printf(b, "  supplement short by %.1f s", s->required_s - slack);
 	/* late as the table's times show it, to the tenth of a second (an
 	 * eco drive arrives within its search's tolerance of on time) */
@@ -285,7 +285,23 @@ static void text_tt_notes(struct ts_buf *b, const struct ts_route *rt, const str
 	}
 }
 
-/* the scheduled, minimum-time and driven clock times at every stop */
+/* a stop passed: its passing time (if the timetable gives one) in the
+ * arrival and departure columns, both runs' times and speeds there */
+static void text_tt_pass(struct ts_buf *b, const struct ts_tt_pass_check *p)
+{
+	char sch[16], m[16], d[16], late[48] = "";
+	ts_clock(sch, sizeof sch, p->scheduled_s);
+	ts_clock(m, sizeof m, p->minimum_s);
+	ts_clock(d, sizeof d, p->driven_s);
+	if (p->late_s >= 0.05)
+		snprintf(late, sizeof late, ", late %.1f s", p->late_s);
+	ts_buf_printf(b, "%-12.12s %10s %10s %10s %10s %10s %10s  passed at %.1f / %.1f km/h%s\n",
+		      p->name, sch, sch, m, m, d, d, ts_kmh(p->minimum_speed_mps),
+		      ts_kmh(p->driven_speed_mps), late);
+}
+
+/* the scheduled, minimum-time and driven clock times at every stop, and
+ * at every stop passed */
 static void text_tt_stops(struct ts_buf *b, const struct ts_timetable *tt,
 			  const struct ts_tt_check *c)
 {
@@ -304,6 +320,9 @@ static void text_tt_stops(struct ts_buf *b, const struct ts_timetable *tt,
 			      isnan(s->depart_s) ? "" : d, k ? ma : "",
 			      isnan(c->minimum_departure_s[k]) ? "" : md, k ? da : "",
 			      isnan(c->driven_departure_s[k]) ? "" : dd);
+		for (size_t q = 0; q < c->npasses; q++)
+			if (c->passes[q].section == k)
+				text_tt_pass(b, &c->passes[q]);
 	}
 }
 

@@ -118,6 +118,18 @@ fail:
 	return st;
 }
 
+size_t ts_route_section_passes(const struct ts_route *r, size_t i, size_t *first)
+{
+	size_t k = 0, n = 0;
+	double a = r->stops[i].at_m, b = r->stops[i + 1].at_m;
+	while (k < r->npasses && r->passes[k].at_m <= a)
+		k++;
+	*first = k;
+	while (k + n < r->npasses && r->passes[k + n].at_m < b)
+		n++;
+	return n;
+}
+
 size_t ts_route_stop_index(const struct ts_route *r, const char *name)
 {
 	size_t k = 0;

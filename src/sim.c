@@ -313,6 +313,7 @@ fail:
 void ts_sim_result_release(struct ts_sim_result *r)
 {
 	free(r->stops);
+	free(r->passes);
 	free(r->sections);
 	free(r->trace);
 	free(r->ceiling);
@@ -341,16 +342,20 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	const struct ts_route *rt = s->su->route;
 	ts_err_init(&out->e);
 	out->r.stops = calloc(rt->nstops, sizeof *out->r.stops);
-	if (!out->r.stops) {
+	out->r.passes = rt->npasses ? calloc(rt->npasses, sizeof *out->r.passes) : NULL;
+	if (!out->r.stops || (rt->npasses && !out->r.passes)) {
 		out->st = ts_err_set(&out->e, TS_ERR_NOMEM, "out of memory");
 		return;
 	}
 	out->r.min_speed_low_mps = out->r.lowest_speed_mps = out->r.crest_speed_mps = INFINITY;
 	out->r.min_speed_short.short_N = -INFINITY;
-	struct run u = {s, &out->r, 0, {0}, 0, 0, moved};
+	struct run u = {.s = s, .r = &out->r, .moved = moved};
 	s->reg = TS_REG_DWELL;
 	u.y[Y_S] = rt->stops[i].at_m;
 	u.y[Y_V] = v0;
+	u.pass_end = ts_route_section_passes(rt, i, &u.pass_k) + u.pass_k;
+	u.prev_x = u.y[Y_S];
+	u.prev_v = v0;
 	s->drive = d;
 	out->st = sim_run_section(&u, i, 0, &out->e);
 	s->drive = NULL;
@@ -359,8 +364,27 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	out->failed_alloc = u.failed_alloc;
 }
 
+/* A pass as a section's run timed it, its time from @t0 on; NAN for one
+ * it did not reach (a failed run) */
+static struct ts_pass_result pass_or_nan(const struct ts_pass_result *p, const struct ts_stop *at,
+					 double t0)
+{
+	if (!p->name)
+		return (struct ts_pass_result){at->name, at->at_m, NAN, NAN};
+	struct ts_pass_result q = *p;
+	q.time_s += t0;
+	return q;
+}
+
 enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_drive *d,
 				  struct ts_section_result *out, struct ts_err *e)
+{
+	return ts_sim_run_section_passing(s, i, d, out, NULL, e);
+}
+
+enum ts_status ts_sim_run_section_passing(struct ts_sim *s, size_t i, const struct ts_drive *d,
+					  struct ts_section_result *out,
+					  struct ts_pass_result *passes, struct ts_err *e)
 {
 	const struct ts_route *rt = s->su->route;
 	memset(out, 0, sizeof *out);
@@ -382,6 +406,9 @@ enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_dr
 	out->energy_aux_J = s->su->train->aux_power_W * sr.t;
 	out->energy_input_J = sim_input_energy(s, out->energy_wheel_J, out->energy_aux_J,
 					       out->energy_regen_J);
+	size_t first, np = ts_route_section_passes(rt, i, &first);
+	for (size_t k = 0; passes && sr.r.passes && k < np; k++)
+		passes[k] = pass_or_nan(&sr.r.passes[first + k], &rt->passes[first + k], 0);
 	ts_sim_result_release(&sr.r);
 	if (sr.st)
 		*e = sr.e;
@@ -627,8 +654,10 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	r->nsections = nsec;
 	r->stops = calloc(rt->nstops, sizeof *r->stops);
 	r->sections = calloc(rt->nstops, sizeof *r->sections);
+	r->npasses = rt->npasses;
+	r->passes = rt->npasses ? calloc(rt->npasses, sizeof *r->passes) : NULL;
 	struct section_run *runs = calloc(nsec, sizeof *runs);
-	if (!r->stops || !r->sections || !runs) {
+	if (!r->stops || !r->sections || !runs || (rt->npasses && !r->passes)) {
 		free(runs);
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	}
@@ -648,7 +677,7 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	run_sections(s, drives, runs, v0, moved, r);
 
 	/* the sections in order, up to the first that fails */
-	struct run g = {s, r, 0, {0}, 0, 0, moved};
+	struct run g = {.s = s, .r = r, .moved = moved};
 	g.y[Y_S] = rt->stops[0].at_m;
 	g.y[Y_V] = v0;
 	double pot = 0;
@@ -667,6 +696,9 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		if (sr->failed_alloc)
 			g.failed_alloc = 1;
 		merge_stats(r, &sr->r, i);
+		size_t first, np = ts_route_section_passes(rt, i, &first);
+		for (size_t k = first; sr->r.passes && k < first + np; k++)
+			r->passes[k] = pass_or_nan(&sr->r.passes[k], &rt->passes[k], g.t);
 		struct ts_section_result *sec = &r->sections[i];
 		sec->from = i;
 		sec->to = i + 1;
@@ -705,6 +737,9 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 			sim_record(&g, TS_REG_DWELL, g.t);
 		}
 	}
+	for (size_t k = 0; k < r->npasses; k++)
+		if (!r->passes[k].name) /* beyond a failed section */
+			r->passes[k] = pass_or_nan(&r->passes[k], &rt->passes[k], 0);
 	for (size_t i = 0; i < nsec; i++)
 		ts_sim_result_release(&runs[i].r);
 	free(runs);

@@ -130,11 +130,52 @@ double sim_input_energy(const struct ts_sim *s, double wheel_J, double aux_J, do
 	return wheel_J / s->su->efficiency + aux_J - regen_J;
 }
 
+/* The passes the head crossed since the last row, each timed on the cubic
+ * Hermite interpolant of position over the stretch from (t0, x0, v0) to
+ * (t1, x1, v1),
+ *   x(r) = h00 x0 + h10 H v0 + h01 x1 + h11 H v1,  H = t1 - t0, r in [0, 1],
+ * exact for a hold (x linear) and a closed-form braking (x quadratic), and
+ * of CVODE's own order over one of its steps; r by bisection on x(r) = p. */
+static void note_passes(struct run *u)
+{
+	const struct ts_route *rt = u->s->su->route;
+	double x1 = u->y[Y_S], v1 = u->y[Y_V] > 0 ? u->y[Y_V] : 0;
+	double x0 = u->prev_x, v0 = u->prev_v, H = u->t - u->prev_t;
+	for (; u->pass_k < u->pass_end && rt->passes[u->pass_k].at_m <= x1; u->pass_k++) {
+		double p = rt->passes[u->pass_k].at_m, lo = 0, hi = 1, r = 1;
+		for (int it = 0; it < 60 && H > 0 && x1 > x0; it++) {
+			r = (lo + hi) / 2;
+			double r2 = r * r, r3 = r2 * r;
+			double x = (2 * r3 - 3 * r2 + 1) * x0 + (r3 - 2 * r2 + r) * H * v0 +
+				   (-2 * r3 + 3 * r2) * x1 + (r3 - r2) * H * v1;
+			if (x < p)
+				lo = r;
+			else
+				hi = r;
+		}
+		r = H > 0 && x1 > x0 ? (lo + hi) / 2 : 1;
+		double r2 = r * r;
+		double v = H > 0 ? ((6 * r2 - 6 * r) * x0 + (3 * r2 - 4 * r + 1) * H * v0 +
+				    (-6 * r2 + 6 * r) * x1 + (3 * r2 - 2 * r) * H * v1) / H
+				 : v1;
+		struct ts_pass_result *pr = &u->r->passes[u->pass_k];
+		pr->name = rt->passes[u->pass_k].name;
+		pr->position_m = p;
+		pr->time_s = u->prev_t + r * H;
+		pr->speed_mps = v > 0 ? v : 0;
+	}
+	u->prev_t = u->t;
+	u->prev_x = x1;
+	u->prev_v = v1;
+}
+
 void sim_record(struct run *u, enum ts_regime reg, double t_aux)
 {
 	struct ts_sim *s = u->s;
 	struct ts_sim_result *r = u->r;
 	double v = u->y[Y_V] > 0 ? u->y[Y_V] : 0;
+	if (u->pass_k < u->pass_end)
+		note_passes(u);
 	double c = ts_profile_at(&s->su->tk.ceiling, u->y[Y_S]);
 	if (reg != TS_REG_DWELL && v - c > r->max_overspeed_mps)
 		r->max_overspeed_mps = v - c;

@@ -180,6 +180,11 @@ struct run {
 	size_t trace_cap;
 	int failed_alloc;
 	int moved;            /* the train has left its start (entry at speed counts) */
+	/* the passes of the section run (route->passes[pass_k .. pass_end)),
+	 * each timed where the head crosses it between the state at the last
+	 * row (prev_*) and the next */
+	size_t pass_k, pass_end;
+	double prev_t, prev_x, prev_v;
 };
 
 /* ---- sim_force.c: forces and the locked line terms at a point ---- */

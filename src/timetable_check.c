@@ -14,9 +14,12 @@
  *   late_i = max(0, leave_i + T_i - arrive_{i+1}),
  * whether the delay is this section's or carried in.  The supplement it must
  * hold over its minimum time T_min,i is
- *   T_req,i = p / 100 T_min,i           (p %)
- *   T_req,i = q d_i / 100 km            (q s per 100 km, d_i its length).
- * The clock times of a run follow the same rule from its section times. */
+ *   T_req,i = p / 100 T_min,i + q d_i / 100 km
+ * (p %, q s per 100 km, d_i its length; UIC 451-1 gives either or both).
+ * The clock times of a run follow the same rule from its section times.
+ * A stop passed in section i at time tau after the departure (the section's
+ * run timing it, ts_sim_run_section_passing) is passed at leave_i + tau;
+ * its passing time p is possible when p >= depart_i + tau_min. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,6 +33,7 @@ void ts_timetable_check_release(struct ts_tt_check *c)
 	free(c->sections);
 	free(c->drives);
 	free(c->minimum_arrival_s);
+	free(c->passes);
 	ts_sim_result_release(&c->driven);
 	ts_sim_result_release(&c->fastest);
 	memset(c, 0, sizeof *c);
@@ -57,12 +61,13 @@ static void clock_times(const struct ts_timetable *tt, const double *run_s, doub
 	}
 }
 
-/* Section @i in minimum time, reported as an eco section without eco */
+/* Section @i in minimum time, reported as an eco section without eco, its
+ * passes into @passes */
 static enum ts_status fastest_section(struct ts_sim *sim, size_t i, struct ts_eco_section *out,
-				      struct ts_err *e)
+				      struct ts_pass_result *passes, struct ts_err *e)
 {
 	struct ts_section_result r;
-	enum ts_status st = ts_sim_run_section(sim, i, NULL, &r, e);
+	enum ts_status st = ts_sim_run_section_passing(sim, i, NULL, &r, passes, e);
 	if (st)
 		return st;
 	out->minimum_s = out->eco_s = r.running_time_s;
@@ -70,6 +75,45 @@ static enum ts_status fastest_section(struct ts_sim *sim, size_t i, struct ts_ec
 	struct ts_drive fastest = TS_DRIVE_INIT;
 	out->eco = fastest;
 	return TS_OK;
+}
+
+/* The passes of section @i (departed at @leave): when the minimum-time run
+ * and the driven one pass each, from the departure (the minimum's clock
+ * times follow in ts_timetable_check) */
+static enum ts_status time_passes(struct ts_sim *sim, const struct ts_timetable *tt,
+				  const struct ts_route *rt, struct ts_tt_check *c, size_t i,
+				  double leave, struct ts_err *e)
+{
+	size_t first, np = ts_route_section_passes(rt, i, &first);
+	if (!np)
+		return TS_OK;
+	struct ts_pass_result *pm = calloc(2 * np, sizeof *pm), *pd = pm + np;
+	if (!pm)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	struct ts_eco_section x;
+	struct ts_section_result r;
+	enum ts_status st = fastest_section(sim, i, &x, pm, e);
+	if (!st && c->eco)
+		st = ts_sim_run_section_passing(sim, i, &c->drives[i], &r, pd, e);
+	for (size_t k = 0; !st && k < np; k++) {
+		struct ts_tt_pass_check *p = &c->passes[first + k];
+		const struct ts_pass_result *d = c->eco ? &pd[k] : &pm[k];
+		p->name = rt->passes[first + k].name;
+		p->section = i;
+		p->position_m = rt->passes[first + k].at_m;
+		p->earliest_s = tt->stops[i].depart_s + pm[k].time_s;
+		p->minimum_s = pm[k].time_s; /* from the departure, until the clock is known */
+		p->minimum_speed_mps = pm[k].speed_mps;
+		p->driven_s = leave + d->time_s;
+		p->driven_speed_mps = d->speed_mps;
+		p->scheduled_s = NAN;
+		for (size_t q = 0; q < tt->npasses; q++)
+			if (tt->passes[q].route_pass == first + k)
+				p->scheduled_s = tt->passes[q].pass_s;
+		p->late_s = isnan(p->scheduled_s) ? 0 : fmax(0, p->driven_s - p->scheduled_s);
+	}
+	free(pm);
+	return st;
 }
 
 /* The sections one after the other, each allowed until its scheduled
@@ -86,16 +130,15 @@ static enum ts_status check_sections(struct ts_sim *sim, const struct ts_timetab
 		s->allowed_s = tt->stops[i + 1].arrive_s - leave;
 		enum ts_status st = o->eco ? ts_opt_eco_section(sim, rt, t, i, s->allowed_s, &o->opt,
 								 &s->eco, e)
-					   : fastest_section(sim, i, &s->eco, e);
+					   : fastest_section(sim, i, &s->eco, NULL, e);
 		if (st)
 			return st;
-		double dist_m = rt->stops[i + 1].at_m - rt->stops[i].at_m;
-		s->required_s = tt->supplement == TS_SUPP_PERCENT
-					? s->eco.minimum_s * tt->supplement_value / 100
-				: tt->supplement == TS_SUPP_MIN_PER_100KM
-					? tt->supplement_value * dist_m / 100e3
-					: 0;
 		c->drives[i] = s->eco.eco;
+		if ((st = time_passes(sim, tt, rt, c, i, leave, e)))
+			return st;
+		double dist_m = rt->stops[i + 1].at_m - rt->stops[i].at_m;
+		s->required_s = s->eco.minimum_s * tt->supplement_percent / 100 +
+				tt->supplement_s_per_100km * dist_m / 100e3;
 		double arrive = leave + s->eco.eco_s;
 		s->late_s = fmax(0, arrive - tt->stops[i + 1].arrive_s);
 		if (i + 1 < c->nsections)
@@ -104,8 +147,9 @@ static enum ts_status check_sections(struct ts_sim *sim, const struct ts_timetab
 	return TS_OK;
 }
 
-/* The recorded runs over a copy of @rt whose stops dwell as the timetable
- * says; the results' stop names then point into @rt itself. */
+/* The recorded runs over a copy of @rt whose stops dwell as each run's
+ * clock times say (a late train its shorter dwell); the results' stop
+ * names then point into @rt itself. */
 static enum ts_status record_runs(const struct ts_timetable *tt, const struct ts_route *rt,
 				  const struct ts_train *t, const struct ts_tt_check_opts *o,
 				  struct ts_tt_check *c, struct ts_err *e)
@@ -116,13 +160,16 @@ static enum ts_status record_runs(const struct ts_timetable *tt, const struct ts
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	memcpy(dwelt.stops, rt->stops, rt->nstops * sizeof *dwelt.stops);
 	for (size_t k = 1; k + 1 < tt->nstops; k++)
-		dwelt.stops[k].dwell_s = tt->stops[k].depart_s - tt->stops[k].arrive_s;
+		dwelt.stops[k].dwell_s = c->driven_departure_s[k] - c->driven_arrival_s[k];
 	struct ts_sim_opts so = o->sim;
 	so.record = 1;
 	struct ts_sim *rec = NULL;
 	enum ts_status st = ts_sim_new(&dwelt, t, &so, &rec, e);
 	if (!st)
 		st = ts_sim_run_drive(rec, c->drives, &c->driven, e);
+	/* the simulator reads the dwells as it runs */
+	for (size_t k = 1; k + 1 < tt->nstops; k++)
+		dwelt.stops[k].dwell_s = c->minimum_departure_s[k] - c->minimum_arrival_s[k];
 	if (!st && o->record_fastest && o->eco)
 		st = ts_sim_run_drive(rec, NULL, &c->fastest, e);
 	ts_sim_free(rec);
@@ -134,6 +181,30 @@ static enum ts_status record_runs(const struct ts_timetable *tt, const struct ts
 			c->fastest.stops[k].name = rt->stops[k].name;
 	free(dwelt.stops);
 	return st;
+}
+
+/* A passing time before the earliest the train can pass is impossible:
+ * an error at its place in the file */
+static enum ts_status check_pass_times(const struct ts_timetable *tt,
+				       const struct ts_tt_check *c, struct ts_err *e)
+{
+	for (size_t q = 0; q < tt->npasses; q++) {
+		const struct ts_tt_pass *p = &tt->passes[q];
+		const struct ts_tt_pass_check *x = &c->passes[p->route_pass];
+		if (!(p->pass_s < x->earliest_s))
+			continue;
+		char pass[16], dep[16], earliest[16];
+		ts_clock(pass, sizeof pass, p->pass_s);
+		ts_clock(dep, sizeof dep, tt->stops[x->section].depart_s);
+		/* the earliest whole second at which it can be passed */
+		ts_clock(earliest, sizeof earliest, ceil(x->earliest_s));
+		return ts_err_at(e, TS_ERR_INPUT, tt->file, p->pass_line, p->pass_col,
+				 "passing time %s at '%s' is earlier than possible: leaving '%s' at "
+				 "%s, the fastest run passes '%s' %.1f s later, at %s (expected %s "
+				 "or later)", pass, p->name, tt->stops[x->section].name, dep, p->name,
+				 x->earliest_s - tt->stops[x->section].depart_s, earliest, earliest);
+	}
+	return TS_OK;
 }
 
 enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable *tt,
@@ -148,7 +219,9 @@ enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable 
 	c->drives = calloc(ns, sizeof *c->drives);
 	/* the four columns of clock times in one block, then two of section times */
 	double *times = c->minimum_arrival_s = calloc(4 * tt->nstops + 2 * ns, sizeof *times);
-	if (!c->sections || !c->drives || !times)
+	c->npasses = rt->npasses;
+	c->passes = rt->npasses ? calloc(rt->npasses, sizeof *c->passes) : NULL;
+	if (!c->sections || !c->drives || !times || (rt->npasses && !c->passes))
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	c->minimum_departure_s = times + tt->nstops;
 	c->driven_arrival_s = c->minimum_departure_s + tt->nstops;
@@ -174,5 +247,9 @@ enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable 
 		c->totals.feasible &= c->sections[i].scheduled_s >= c->sections[i].eco.minimum_s;
 	clock_times(tt, tmin, c->minimum_arrival_s, c->minimum_departure_s);
 	clock_times(tt, tdrv, c->driven_arrival_s, c->driven_departure_s);
+	for (size_t k = 0; k < c->npasses; k++)
+		c->passes[k].minimum_s += c->minimum_departure_s[c->passes[k].section];
+	if ((st = check_pass_times(tt, c, e)))
+		return st;
 	return o->record ? record_runs(tt, rt, t, o, c, e) : TS_OK;
 }

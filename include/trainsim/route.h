@@ -86,6 +86,10 @@ enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out
 enum ts_status ts_route_serve(const struct ts_route *in, size_t first, size_t last,
 			      const unsigned char *serve, struct ts_route **out, struct ts_err *e);
 
+/** The passes of section @i (between stops i and i + 1): how many, and the
+ * first's index into r->passes into *@first. */
+size_t ts_route_section_passes(const struct ts_route *r, size_t i, size_t *first);
+
 /** Index of @name among @r's stops (exact), or r->nstops when it has none. */
 size_t ts_route_stop_index(const struct ts_route *r, const char *name);
 

@@ -64,6 +64,13 @@ struct ts_stop_result {
 	double stop_error_m;     /* |where the head stopped - the stop| before snapping */
 };
 
+/** A stop the run passes without stopping (ts_route.passes): when and how
+ * fast the head passes it; NAN for one the run did not reach. */
+struct ts_pass_result {
+	const char *name;        /* borrowed from the route */
+	double position_m, time_s, speed_mps;
+};
+
 struct ts_section_result {
 	size_t from, to;         /* stop indices */
 	double distance_m, running_time_s;
@@ -135,6 +142,9 @@ struct ts_sim_result {
 	long steps, rhs_evals, root_evals, reinits;
 	size_t nstops, nsections;
 	struct ts_stop_result *stops;
+	size_t npasses;          /* the route's passes, in order: time_s from the run's
+				    start like arrival_s */
+	struct ts_pass_result *passes;
 	struct ts_section_result *sections;
 	size_t ntrace;
 	struct ts_trace_row *trace;
@@ -241,5 +251,12 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
  * time): for searches that change one section at a time. */
 enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_drive *d,
 				  struct ts_section_result *out, struct ts_err *e);
+
+/** The same, and each pass of the section (ts_route_section_passes) into
+ * @passes (as many; time_s from the section's departure), which may be
+ * NULL. */
+enum ts_status ts_sim_run_section_passing(struct ts_sim *s, size_t i, const struct ts_drive *d,
+					  struct ts_section_result *out,
+					  struct ts_pass_result *passes, struct ts_err *e);
 
 #endif

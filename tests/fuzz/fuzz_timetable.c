@@ -43,7 +43,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 			FUZZ_ASSERT(strlen(clk) >= 8);
 		}
 	}
-	FUZZ_ASSERT(isfinite(t->supplement_value) && t->supplement_value >= 0);
+	FUZZ_ASSERT(isfinite(t->supplement_percent) && t->supplement_percent >= 0);
+	FUZZ_ASSERT(isfinite(t->supplement_s_per_100km) && t->supplement_s_per_100km >= 0);
 	ts_err_init(&e);
 	st = ts_timetable_bind(t, demo, &e);
 	FUZZ_ASSERT(st == TS_OK || (e.status == st && e.msg[0]));
