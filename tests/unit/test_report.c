@@ -253,11 +253,13 @@ static void check_tt(const struct ts_tt_check *c, const struct ts_route *rt)
 	CHECK_NEAR(c->driven_departure_s[1], 36660, 0, 0, "departure from Bravo, on time");
 	CHECK_NEAR(c->driven_departure_s[2], 36660 + t1 + 45, 1e-9, 0, "departure from Charlie");
 	CHECK_NEAR(c->driven_arrival_s[3], 36660 + t1 + 45 + t2, 1e-9, 0, "arrival at Delta");
-	/* the recorded run dwells as the timetable says; the route is as read */
+	/* the recorded run dwells as its clock times say: early at Bravo it
+	 * waits from 36000 + T0 to 36660, late at Charlie it dwells its 45 s
+	 * minimum; the route is as read */
 	const struct ts_stop_result *st = c->driven.stops;
 	CHECK(c->driven.nstops == 4, "%zu stops recorded", c->driven.nstops);
-	CHECK_NEAR(st[1].departure_s - st[1].arrival_s, 60, 1e-9, 0, "dwell at Bravo");
-	CHECK_NEAR(st[2].departure_s - st[2].arrival_s, 120, 1e-9, 0, "dwell at Charlie");
+	CHECK_NEAR(st[1].departure_s - st[1].arrival_s, 660 - t0, 1e-9, 0, "dwell at Bravo");
+	CHECK_NEAR(st[2].departure_s - st[2].arrival_s, 45, 1e-9, 0, "dwell at Charlie");
 	CHECK_NEAR(rt->stops[2].dwell_s, 45, 0, 0, "the route's own dwell at Charlie");
 	CHECK(st[2].name == rt->stops[2].name, "the stop names are the route's");
 }

@@ -108,7 +108,8 @@ static void parse_errors(void)
 	} cases[] = {
 		{"tests/fixtures/timetables/out_of_order.yaml",
 		 "tests/fixtures/timetables/out_of_order.yaml:8:29: arrival 08:05:00 at 'Charlie' is not "
-		 "after the previous time; times must increase along the timetable"},
+		 "after the time before it, 08:09:30; times must increase along the timetable (a "
+		 "time after midnight is written as 24:10:00 or 00:10:00+1)"},
 		{"tests/fixtures/timetables/unknown_stop.yaml",
 		 "tests/fixtures/timetables/unknown_stop.yaml:7:12: unknown stop 'Bravoo' on route 'Demo "
 		 "line (invented profile, not a real line)' (did you mean 'Bravo'?)"},
