@@ -347,7 +347,7 @@ int cmd_maxload(int argc, char **argv)
 		goto done;
 	}
 	struct ts_maxload_query q = {a.c.train_spec, a.wagon, steady, a.start, a.speed,
-				     a.min_speed, check, checked};
+				     a.min_speed, check, checked, route};
 	struct ts_buf b = TS_BUF_INIT;
 	if (a.c.json)
 		ts_report_maxload_json(&b, &q, &r);

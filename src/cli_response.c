@@ -293,11 +293,17 @@ done:
 	return rc;
 }
 
-static void json_loads(struct ts_json *j, const char *key, const struct ts_dyn_loads *l)
+/* the loads over a stretch of a run over @rt, its ends also in the route
+ * file's chainage (from before to in running order, so decreasing when
+ * reversed) */
+static void json_loads(struct ts_json *j, const char *key, const struct ts_route *rt,
+		       const struct ts_dyn_loads *l)
 {
 	ts_json_open(j, key, '{');
 	ts_json_num(j, "from_m", l->from_m);
 	ts_json_num(j, "to_m", l->to_m);
+	ts_json_num(j, "from_chainage_m", ts_route_chainage(rt, l->from_m));
+	ts_json_num(j, "to_chainage_m", ts_route_chainage(rt, l->to_m));
 	if (l->samples) {
 		ts_json_num(j, "speed_min_kmh", ts_kmh(l->v_min_mps));
 		ts_json_num(j, "speed_max_kmh", ts_kmh(l->v_max_mps));
@@ -387,10 +393,10 @@ static void run_report(struct ts_buf *b, const struct cli_dyn *a, const struct t
 			ts_json_num(&j, k, cr->q_static_N[i] / 1000);
 		}
 		ts_json_num(&j, "bin_m", a->bin);
-		json_loads(&j, "overall", &cr->all);
+		json_loads(&j, "overall", rt, &cr->all);
 		ts_json_open(&j, "stretches", '[');
 		for (size_t k = 0; k < cr->nbins; k++)
-			json_loads(&j, NULL, &cr->bins[k]);
+			json_loads(&j, NULL, rt, &cr->bins[k]);
 		ts_json_close(&j, ']');
 		ts_json_int(&j, "samples", cr->samples);
 		ts_json_int(&j, "integrator_steps", cr->steps);

@@ -28,6 +28,7 @@ static const char usage_options[] =
 	"  --reverse             run the route the other way, from its last stop to its\n"
 	"                        first (gradients change sign, the limits marked down);\n"
 	"                        positions are then the reversed chainage, length - x\n"
+	"                        (the stops also in the route file's chainage)\n"
 	"  --train SPEC          vehicles from the stock: 'el18 + 10*wagon_4x18t' (a term\n"
 	"                        may be a vehicle or train file, as for `trainsim forces`)\n"
 	"  --stock DIR           a directory of vehicle files searched before rolling_stock/\n"
@@ -394,7 +395,7 @@ int cmd_run(int argc, char **argv)
 	const struct ts_run_dynamics *view = a.dynamics ? &dyn.view : NULL;
 	ts_report_run_json(&sum, rt, t, &a.so, &res, view, adv);
 	if (a.so.record)
-		ts_report_course_csv(&course, &res);
+		ts_report_course_csv(&course, rt, &res);
 	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn, adv);
 	if (!rc && a.c.json) {
 		rc = cli_stdout(&sum);

@@ -224,7 +224,7 @@ int cmd_timetable(int argc, char **argv)
 		goto done;
 	}
 	if (a.co.record)
-		ts_report_course_csv(&course, &chk.driven);
+		ts_report_course_csv(&course, rt, &chk.driven);
 	if (a.co.eco)
 		ts_report_advice_csv(&advice, rt, chk.drives, chk.nsections);
 	ts_report_sections_csv(&sections, rt, &chk);

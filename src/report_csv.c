@@ -8,17 +8,19 @@
 #include "trainsim/report.h"
 #include "internal.h"
 
-void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r)
+void ts_report_course_csv(struct ts_buf *b, const struct ts_route *rt,
+			  const struct ts_sim_result *r)
 {
+	/* chainage_m last: readers take the older columns by their place */
 	ts_buf_printf(b, "t_s,s_m,v_kmh,a_mps2,regime,effort_kn,brake_kn,w_train_permille,"
-			 "w_gradient_permille,w_curve_permille,power_kw,energy_kwh\n");
+			 "w_gradient_permille,w_curve_permille,power_kw,energy_kwh,chainage_m\n");
 	for (size_t i = 0; i < r->ntrace; i++) {
 		const struct ts_trace_row *w = &r->trace[i];
-		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.6f,%s,%.4f,%.4f,%.5f,%.5f,%.5f,%.3f,%.6f\n",
+		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.6f,%s,%.4f,%.4f,%.5f,%.5f,%.5f,%.3f,%.6f,%.4f\n",
 			      w->t_s, w->s_m, ts_kmh(w->v_mps), w->a_mps2, ts_regime_name(w->regime),
 			      w->effort_N / 1000, w->brake_N / 1000, w->w_train_permille,
 			      w->w_gradient_permille, w->w_curve_permille, w->power_W / 1000,
-			      ts_kwh(w->energy_J));
+			      ts_kwh(w->energy_J), ts_route_chainage(rt, w->s_m));
 	}
 }
 
@@ -67,16 +69,19 @@ void ts_report_sections_csv(struct ts_buf *b, const struct ts_route *rt,
 			    const struct ts_tt_check *c)
 {
 	ts_buf_printf(b, "from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,"
-			 "energy_minimum_kwh,energy_driven_kwh,feasible\n");
+			 "energy_minimum_kwh,energy_driven_kwh,feasible,from_chainage_m,"
+			 "to_chainage_m\n");
 	for (size_t i = 0; i < c->nsections && i + 1 < rt->nstops; i++) {
 		const struct ts_tt_section *s = &c->sections[i];
 		csv_field(b, rt->stops[i].name);
 		ts_buf_printf(b, ",");
 		csv_field(b, rt->stops[i + 1].name);
-		ts_buf_printf(b, ",%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%s\n", s->scheduled_s,
+		ts_buf_printf(b, ",%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%s,%.4f,%.4f\n", s->scheduled_s,
 			      s->allowed_s, s->eco.minimum_s, s->eco.eco_s, s->late_s,
 			      ts_kwh(s->eco.energy_minimum_J), ts_kwh(s->eco.energy_eco_J),
-			      s->scheduled_s >= s->eco.minimum_s ? "true" : "false");
+			      s->scheduled_s >= s->eco.minimum_s ? "true" : "false",
+			      ts_route_chainage(rt, rt->stops[i].at_m),
+			      ts_route_chainage(rt, rt->stops[i + 1].at_m));
 	}
 }
 

@@ -190,6 +190,8 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 		ts_json_open(j, NULL, '{');
 		ts_json_str(j, "name", s->name);
 		ts_json_num(j, "position_m", s->position_m);
+		ts_json_num(j, "chainage_m", ts_route_chainage(rt, s->position_m));
+		ts_json_num(j, "distance_m", ts_route_distance_run(rt, s->position_m));
 		ts_json_num(j, "arrival_s", s->arrival_s);
 		ts_json_num(j, "departure_s", s->departure_s);
 		ts_json_num(j, "stop_error_m", s->stop_error_m);
@@ -216,13 +218,12 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 	ts_json_close(j, ']');
 }
 
-/* A reversed run says so, and the length that turns its positions (the
- * reversed chainage) back into the route's: route_m = length_m - x. */
+/* Which way the run went, and the length that turns a reversed run's
+ * positions (the reversed chainage) back into the route's: chainage_m =
+ * route_length_m - x. */
 void ts_report_direction(struct ts_json *j, const struct ts_route *rt)
 {
-	if (!rt->reversed)
-		return;
-	ts_json_str(j, "direction", "reverse");
+	ts_json_str(j, "direction", rt->reversed ? "reverse" : "forward");
 	ts_json_num(j, "route_length_m", rt->length_m);
 }
 
@@ -381,6 +382,11 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	for (size_t k = 0; k < tt->nstops; k++) {
 		ts_json_open(&j, NULL, '{');
 		ts_json_str(&j, "name", tt->stops[k].name);
+		/* where the stop is, as in the run JSON (bound: every route stop) */
+		double x = rt->stops[tt->stops[k].route_stop].at_m;
+		ts_json_num(&j, "position_m", x);
+		ts_json_num(&j, "chainage_m", ts_route_chainage(rt, x));
+		ts_json_num(&j, "distance_m", ts_route_distance_run(rt, x));
 		json_clock(&j, "scheduled_arrival", tt->stops[k].arrive_s);
 		json_clock(&j, "scheduled_departure", tt->stops[k].depart_s);
 		json_clock(&j, "minimum_arrival", c->minimum_arrival_s[k]);
@@ -403,6 +409,8 @@ void ts_report_maxload_json(struct ts_buf *b, const struct ts_maxload_query *q,
 	ts_json_open(&j, NULL, '{');
 	ts_json_str(&j, "locomotives", q->locos);
 	ts_json_str(&j, "wagon", q->wagon);
+	if (!q->steady && q->route)
+		ts_report_direction(&j, q->route);
 	ts_json_num(&j, "max_trailing_mass_t", r->mass_kg / 1000);
 	ts_json_int(&j, "max_wagons", r->wagons);
 	ts_json_num(&j, "wagon_gross_mass_t", r->wagon_gross_kg / 1000);

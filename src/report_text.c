@@ -146,22 +146,25 @@ static void text_load_transfer(struct ts_buf *b, const struct ts_train *t,
 	}
 }
 
-/* the stops with the section that ends at each */
-static void text_stops(struct ts_buf *b, const struct ts_sim_result *r)
+/* the stops with the section that ends at each: where each is, as the
+ * route file's chainage and as the distance run from the first stop */
+static void text_stops(struct ts_buf *b, const struct ts_route *rt, const struct ts_sim_result *r)
 {
 	char a[32], d[32];
-	ts_buf_printf(b, "\n%-20s %10s %10s %10s %12s %12s\n", "stop", "km", "arrival",
-		      "departure", "section s", "section kWh");
+	ts_buf_printf(b, "\n%-20s %11s %10s %10s %10s %12s %12s\n", "stop", "chainage km",
+		      "run km", "arrival", "departure", "section s", "section kWh");
 	for (size_t i = 0; i < r->nstops; i++) {
 		const struct ts_stop_result *s = &r->stops[i];
+		double c_km = ts_route_chainage(rt, s->position_m) / 1000;
+		double run_km = ts_route_distance_run(rt, s->position_m) / 1000;
 		hms(a, sizeof a, s->arrival_s);
 		hms(d, sizeof d, s->departure_s);
 		if (i == 0)
-			ts_buf_printf(b, "%-20s %10.3f %10s %10s\n", s->name, s->position_m / 1000,
-				      "", d);
+			ts_buf_printf(b, "%-20s %11.3f %10.3f %10s %10s\n", s->name, c_km, run_km, "",
+				      d);
 		else
-			ts_buf_printf(b, "%-20s %10.3f %10s %10s %12.1f %12.1f\n", s->name,
-				      s->position_m / 1000, a, i + 1 < r->nstops ? d : "",
+			ts_buf_printf(b, "%-20s %11.3f %10.3f %10s %10s %12.1f %12.1f\n", s->name,
+				      c_km, run_km, a, i + 1 < r->nstops ? d : "",
 				      r->sections[i - 1].running_time_s,
 				      ts_kwh(r->sections[i - 1].energy_input_J));
 	}
@@ -174,9 +177,14 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 	char a[32];
 	hms(a, sizeof a, r->run_time_s);
 	ts_buf_printf(b, "route          %s\n", rt->name);
+	/* a run the route's own way from chainage 0 says nothing: its run km
+	 * are its chainage km, and every position is both */
 	if (rt->reversed)
-		ts_buf_printf(b, "direction      reverse (positions: the reversed chainage, %.3f km "
-			      "- the route's)\n", rt->length_m / 1000);
+		ts_buf_printf(b, "direction      reverse (chainage km: the route file's; other "
+				 "positions: %.3f km - chainage)\n", rt->length_m / 1000);
+	else if (rt->nstops && rt->stops[0].at_m != 0)
+		ts_buf_printf(b, "direction      forward (run km: from the first stop, at chainage "
+				 "%.3f km)\n", rt->stops[0].at_m / 1000);
 	ts_buf_printf(b, "train          %s (%.1f t, %.1f m)\n", t->spec, t->mass_kg / 1000,
 		      t->length_m);
 	ts_buf_printf(b, "run time       %s (%.1f s), moving %.1f s\n", a, r->run_time_s,
@@ -202,7 +210,7 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 			      adv->nadvised, adv->nsections,
 			      adv->nadvised < adv->nsections ? " (the others at full effort)" : "");
 	ts_report_text_warnings(b, 15, r->nwarnings, r->warnings);
-	text_stops(b, r);
+	text_stops(b, rt, r);
 	if (dyn)
 		text_dynamics(b, dyn);
 	if (o->phys.load_transfer)

@@ -1,7 +1,8 @@
 /* route_reverse.c - a route as a train runs it: the other way, in its own
  * mirrored chainage x' = L - x (profiles flip piece by piece, spans and
  * stops mirror and reverse their order, gradients change sign), or over
- * part of it, serving some of its stops and passing the others. */
+ * part of it, serving some of its stops and passing the others; and a
+ * run's positions back in the route file's chainage. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -116,6 +117,19 @@ enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out
 fail:
 	ts_route_free(r);
 	return st;
+}
+
+/* A run's positions are in its own axis: the file's chainage c when run
+ * forward, the mirrored x = L - c when reversed, whose inverse is again
+ * c = L - x (exact where both are whole metres, as the demo's stops). */
+double ts_route_chainage(const struct ts_route *r, double x_m)
+{
+	return r->reversed ? r->length_m - x_m : x_m;
+}
+
+double ts_route_distance_run(const struct ts_route *r, double x_m)
+{
+	return x_m - r->stops[0].at_m;
 }
 
 size_t ts_route_stop_index(const struct ts_route *r, const char *name)

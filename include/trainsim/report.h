@@ -26,9 +26,9 @@
 /** "vehicle_files": {"ID": "FILE", ...}: the file each vehicle of @t was
  * read from, in train order, each vehicle once, into the open object @j. */
 void ts_report_vehicle_files(struct ts_json *j, const struct ts_train *t);
-/** On a reversed route (ts_route_reverse) the keys "direction": "reverse"
- * and "route_length_m" (m; a position x of the run is the route's own
- * chainage route_length_m - x); nothing on a route run its own way. */
+/** The keys "direction": "forward", or "reverse" on a reversed route
+ * (ts_route_reverse), and "route_length_m" (m; a position x of a reversed
+ * run is the route's own chainage route_length_m - x, ts_route_chainage). */
 void ts_report_direction(struct ts_json *j, const struct ts_route *rt);
 
 /** "warnings": [...]: the @n sentences @w (a JSON list, empty when @n is
@@ -114,6 +114,8 @@ struct ts_maxload_query {
 	const char *check;            /* the spec of the train to check the answer with
 					 (ts_report_maxload_check) */
 	const struct ts_train *checked;  /* that train, for the JSON's vehicle files */
+	const struct ts_route *route;    /* route: the route run (its direction in the
+					    JSON); NULL for the steady state */
 };
 
 /** The spec "@locos + MASSt*@wagon" that checks a maxload answer of
@@ -200,13 +202,15 @@ void ts_report_text_warnings(struct ts_buf *b, int width, int n,
 /* ---- CSV (report_csv.c) ---- */
 
 /**
- * The driving course of @r (a run with record on; no rows without) as CSV,
- * the columns of `trainsim run --csv`: a header line, then one line per
- * trace row: t_s, s_m, v_kmh, a_mps2, regime, effort_kn, brake_kn,
- * w_train_permille, w_gradient_permille, w_curve_permille, power_kw,
- * energy_kwh (cumulative input energy).
+ * The driving course of @r over @route (a run with record on; no rows
+ * without) as CSV, the columns of `trainsim run --csv`: a header line, then
+ * one line per trace row: t_s, s_m (the run's position), v_kmh, a_mps2,
+ * regime, effort_kn, brake_kn, w_train_permille, w_gradient_permille,
+ * w_curve_permille, power_kw, energy_kwh (cumulative input energy),
+ * chainage_m (s_m in the route file's chainage, ts_route_chainage).
  */
-void ts_report_course_csv(struct ts_buf *b, const struct ts_sim_result *r);
+void ts_report_course_csv(struct ts_buf *b, const struct ts_route *route,
+			  const struct ts_sim_result *r);
 
 /**
  * The driver advice of the @nsections sections of @route driven as
@@ -225,10 +229,11 @@ void ts_report_advice_csv(struct ts_buf *b, const struct ts_route *route,
  * The sections of timetable check @c over @route as CSV (`timetable
  * --sections-csv FILE`, sections.csv of an --out set): the header
  * from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,
- * energy_minimum_kwh,energy_driven_kwh,feasible, then one row per section:
- * its stops' names (quoted as RFC 4180 where they hold a comma or a
- * quote), the times in s (driven: the eco drive with eco, else the
- * minimum-time one), the input energies in kWh, and true or false.
+ * energy_minimum_kwh,energy_driven_kwh,feasible,from_chainage_m,
+ * to_chainage_m, then one row per section: its stops' names (quoted as
+ * RFC 4180 where they hold a comma or a quote), the times in s (driven:
+ * the eco drive with eco, else the minimum-time one), the input energies
+ * in kWh, true or false, and its stops' chainage in the route file, m.
  */
 void ts_report_sections_csv(struct ts_buf *b, const struct ts_route *route,
 			    const struct ts_tt_check *c);

@@ -86,6 +86,18 @@ enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out
 enum ts_status ts_route_serve(const struct ts_route *in, size_t first, size_t last,
 			      const unsigned char *serve, struct ts_route **out, struct ts_err *e);
 
+/**
+ * The route file's own chainage of position @x_m of a run over @r, in m:
+ * the position itself on a route run its own way, length_m - x on a
+ * reversed one (ts_route_reverse), so that a stop prints at the milepost
+ * its route file gives it whichever way the train runs.
+ */
+double ts_route_chainage(const struct ts_route *r, double x_m);
+
+/** The distance run from @r's first stop to position @x_m of a run over @r,
+ * in m: x - stops[0].at_m (0 at the first stop; @r has a stop). */
+double ts_route_distance_run(const struct ts_route *r, double x_m);
+
 /** Index of @name among @r's stops (exact), or r->nstops when it has none. */
 size_t ts_route_stop_index(const struct ts_route *r, const char *name);
 

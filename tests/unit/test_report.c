@@ -34,6 +34,7 @@ static void hand_run(struct ts_route *rt, struct ts_stop stops[2], struct ts_sim
 	snprintf(stops[0].name, sizeof stops[0].name, "A");
 	snprintf(stops[1].name, sizeof stops[1].name, "B");
 	stops[1].at_m = 1000;
+	rt->length_m = 1000;
 	rt->nstops = 2;
 	rt->stops = stops;
 	memset(r, 0, sizeof *r);
@@ -94,6 +95,12 @@ static void test_run_json(const struct ts_train *t)
 	CHECK_HOLDS(&b, "\"warnings\": [\n    \"held\\u0009there\"\n  ],");
 	CHECK_HOLDS(&b, "\"integrator_steps\": 42,");
 	CHECK_HOLDS(&b, "\"from\": \"A\",\n      \"to\": \"B\",");
+	/* run its own way from chainage 0: B's chainage and distance run are
+	 * its position, 1000 m */
+	CHECK_HOLDS(&b, "\"route\": \"line \\\"A\\\\B\\\"\\u000a2\",\n  \"direction\": \"forward\",\n"
+			"  \"route_length_m\": 1000,\n  \"train\"");
+	CHECK_HOLDS(&b, "\"name\": \"B\",\n      \"position_m\": 1000,\n      \"chainage_m\": 1000,\n"
+			"      \"distance_m\": 1000,\n      \"arrival_s\": 130,");
 	CHECK_LACKS(&b, "min_speed_kmh");
 	CHECK_LACKS(&b, "load_transfer");
 	CHECK_LACKS(&b, "dynamics");
@@ -137,6 +144,81 @@ static void test_run_text(const struct ts_train *t)
 	CHECK_HOLDS(&b, "(electric 0.2, friction 0.8)\n");
 	CHECK_HOLDS(&b, "at the pantograph 5.0 kWh, 5.00 kWh per train-km\n");
 	CHECK_HOLDS(&b, "warning        held\tthere\n");
+	/* its own way from chainage 0: no direction line, both columns the
+	 * position; B arrives at 0:02:10, its section 100.0 s and 5.0 kWh */
+	CHECK_LACKS(&b, "direction");
+	CHECK_HOLDS(&b, "\nstop                 chainage km     run km    arrival  departure    section s  "
+			"section kWh\n"
+			"A                          0.000      0.000               0:00:00\n"
+			"B                          1.000      1.000    0:02:10                   100.0"
+			"          5.0\n");
+	ts_buf_release(&b);
+}
+
+/* hand_run on a route of 1.5 km run the other way and from a first stop
+ * at 200 m of the run: A at x = 200 m, B at x = 1000 m.  Chainage (the
+ * route file's, L - x): A 1500 - 200 = 1300 m, B 1500 - 1000 = 500 m;
+ * distance run (x - 200): A 0, B 800 m. */
+static void test_run_reverse(const struct ts_train *t)
+{
+	struct ts_route rt;
+	struct ts_stop stops[2];
+	struct ts_sim_result r;
+	struct ts_stop_result sr[2];
+	struct ts_section_result sec;
+	hand_run(&rt, stops, &r, sr, &sec);
+	rt.reversed = 1;
+	rt.length_m = 1500;
+	stops[0].at_m = sr[0].position_m = 200;
+	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
+	CHECK_HOLDS(&b, "\ndirection      reverse (chainage km: the route file's; other positions: "
+			"1.500 km - chainage)\ntrain ");
+	CHECK_HOLDS(&b, "\nA                          1.300      0.000               0:00:00\n"
+			"B                          0.500      0.800    0:02:10 ");
+	ts_buf_release(&b);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
+	CHECK_HOLDS(&b, "\"direction\": \"reverse\",\n  \"route_length_m\": 1500,");
+	CHECK_HOLDS(&b, "\"name\": \"A\",\n      \"position_m\": 200,\n      \"chainage_m\": 1300,\n"
+			"      \"distance_m\": 0,");
+	CHECK_HOLDS(&b, "\"name\": \"B\",\n      \"position_m\": 1000,\n      \"chainage_m\": 500,\n"
+			"      \"distance_m\": 800,");
+	ts_buf_release(&b);
+	/* the same the route's own way: chainage = x, the distance run still
+	 * from the first stop, which the header names (0.200 km) */
+	rt.reversed = 0;
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
+	CHECK_HOLDS(&b, "\ndirection      forward (run km: from the first stop, at chainage 0.200 "
+			"km)\ntrain ");
+	CHECK_HOLDS(&b, "\nA                          0.200      0.000               0:00:00\n"
+			"B                          1.000      0.800    0:02:10 ");
+	ts_buf_release(&b);
+}
+
+/* maxload's JSON names the direction of a route it ran over, not of the
+ * steady state */
+static void test_maxload_json(const struct ts_train *t)
+{
+	struct ts_route rt;
+	struct ts_stop stops[2];
+	struct ts_sim_result r;
+	struct ts_stop_result sr[2];
+	struct ts_section_result sec;
+	hand_run(&rt, stops, &r, sr, &sec);
+	rt.reversed = 1;
+	static struct ts_maxload_result m;
+	memset(&m, 0, sizeof m);
+	struct ts_maxload_query q = {"el18", "wagon_4x18t", 0, 0, 0, 0, "el18", t, &rt};
+	struct ts_buf b = TS_BUF_INIT;
+	ts_report_maxload_json(&b, &q, &m);
+	CHECK_HOLDS(&b, "\"wagon\": \"wagon_4x18t\",\n  \"direction\": \"reverse\",\n"
+			"  \"route_length_m\": 1000,\n  \"max_trailing_mass_t\"");
+	ts_buf_release(&b);
+	q.steady = 1;
+	q.route = NULL;
+	ts_report_maxload_json(&b, &q, &m);
+	CHECK_LACKS(&b, "direction");
 	ts_buf_release(&b);
 }
 
@@ -148,14 +230,24 @@ static void test_course_csv(void)
 	memset(&r, 0, sizeof r);
 	r.ntrace = 1;
 	r.trace = &row;
+	struct ts_route rt;
+	memset(&rt, 0, sizeof rt);
+	rt.length_m = 42000;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_course_csv(&b, &r);
+	ts_report_course_csv(&b, &rt, &r);
+	/* the route's own way: chainage_m = s_m = 10 */
 	CHECK_STR(b.data,
 		  "t_s,s_m,v_kmh,a_mps2,regime,effort_kn,brake_kn,w_train_permille,"
-		  "w_gradient_permille,w_curve_permille,power_kw,energy_kwh\n"
+		  "w_gradient_permille,w_curve_permille,power_kw,energy_kwh,chainage_m\n"
 		  "1.5000,10.0000,36.0000,0.500000,accelerate,2.0000,0.0000,1.00000,2.00000,"
-		  "3.00000,20.000,1.000000\n",
+		  "3.00000,20.000,1.000000,10.0000\n",
 		  "the course CSV");
+	ts_buf_release(&b);
+	/* reversed: chainage_m = 42000 - 10 = 41990, s_m unchanged */
+	rt.reversed = 1;
+	ts_report_course_csv(&b, &rt, &r);
+	CHECK_HOLDS(&b, "\n1.5000,10.0000,36.0000,0.500000,accelerate,2.0000,0.0000,1.00000,2.00000,"
+			"3.00000,20.000,1.000000,41990.0000\n");
 	ts_buf_release(&b);
 }
 
@@ -185,10 +277,16 @@ static void test_sections_csv(void)
 	ts_report_sections_csv(&b, &rt, &c);
 	CHECK_STR(b.data,
 		  "from,to,scheduled_s,allowed_s,minimum_s,driven_s,late_s,energy_minimum_kwh,"
-		  "energy_driven_kwh,feasible\n"
+		  "energy_driven_kwh,feasible,from_chainage_m,to_chainage_m\n"
 		  "\"Alpha, west\",\"Bravo \"\"B\"\"\",100.0000,90.0000,95.0000,95.0000,5.0000,"
-		  "1.000000,1.000000,true\n",
+		  "1.000000,1.000000,true,0.0000,1000.0000\n",
 		  "the sections CSV");
+	ts_buf_release(&b);
+	/* a reversed route of 1.5 km: the stops at 1500 - 0 and 1500 - 1000 m */
+	rt.reversed = 1;
+	rt.length_m = 1500;
+	ts_report_sections_csv(&b, &rt, &c);
+	CHECK_HOLDS(&b, ",true,1500.0000,500.0000\n");
 	ts_buf_release(&b);
 }
 
@@ -333,6 +431,7 @@ static void test_timetable_eco_hand(const struct ts_train *t)
 	ts[0].depart_s = 36000;
 	ts[1].arrive_s = 36100;
 	ts[1].depart_s = NAN;
+	ts[1].route_stop = 1;
 	tt.nstops = 2;
 	tt.stops = ts;
 	/* power to 20 m/s (72 km/h) to 600 m, then coast */
@@ -390,6 +489,20 @@ static void test_timetable_eco_hand(const struct ts_train *t)
 			"      \"advice_why\": null");
 	/* the totals: linear's 0.9 kWh, mareco's none */
 	CHECK_HOLDS(&b, "\"energy_linear_kwh\": 0.9,\n    \"energy_mareco_kwh\": null,");
+	/* where the stops are: B at 1000 m of a route run its own way */
+	CHECK_HOLDS(&b, "\"direction\": \"forward\",\n  \"route_length_m\": 1000,");
+	CHECK_HOLDS(&b, "\"name\": \"B\",\n      \"position_m\": 1000,\n      \"chainage_m\": 1000,\n"
+			"      \"distance_m\": 1000,\n      \"scheduled_arrival_s\": 36100,");
+	ts_buf_release(&b);
+	/* run the other way, from A at x = 0 m: B's chainage 1000 - 1000 = 0 */
+	rt.reversed = 1;
+	ts_report_timetable_json(&b, &tt, &rt, t, &c);
+	CHECK_HOLDS(&b, "\"direction\": \"reverse\",\n  \"route_length_m\": 1000,");
+	CHECK_HOLDS(&b, "\"name\": \"A\",\n      \"position_m\": 0,\n      \"chainage_m\": 1000,\n"
+			"      \"distance_m\": 0,");
+	CHECK_HOLDS(&b, "\"name\": \"B\",\n      \"position_m\": 1000,\n      \"chainage_m\": 0,\n"
+			"      \"distance_m\": 1000,");
+	rt.reversed = 0;
 	ts_buf_release(&b);
 	ts_report_timetable_text(&b, &tt, &rt, t, &c);
 	/* 2.7e6 J = 0.75 kWh, shown 0.8 (printf rounds the binary 0.75 to even) */
@@ -430,6 +543,8 @@ int main(void)
 	if (t) {
 		test_run_json(t);
 		test_run_text(t);
+		test_run_reverse(t);
+		test_maxload_json(t);
 		test_timetable(t);
 		test_timetable_eco_hand(t);
 	}
