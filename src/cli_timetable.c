@@ -153,9 +153,7 @@ struct graph {
 static enum ts_status draw_graph(const char *path, const void *arg, struct ts_err *e)
 {
 	const struct graph *g = arg;
-	const struct ts_tt_check *c = g->chk;
-	return ts_plot_timetable(path, g->tt, g->rt, g->t, c->eco ? &c->fastest : &c->driven,
-				 c->eco ? &c->driven : NULL, NULL, cli_tmps(), e);
+	return ts_plot_timetable(path, g->tt, g->rt, g->t, g->chk, NULL, cli_tmps(), e);
 }
 
 /* The files of a check: course.csv, summary.json, sections.csv and with

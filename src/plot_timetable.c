@@ -1,17 +1,22 @@
-/* plot_timetable.c - the time-distance graph of a timetable: distance
- * down the side, time across, the scheduled times and the recorded runs on
- * the clock, each departing no earlier than scheduled. */
+/* plot_timetable.c - the time-distance graph of a checked timetable:
+ * distance down the side, time across, the scheduled times and the recorded
+ * runs on the check's clock, infeasible and late sections marked; under it
+ * the driven run's delay at each arrival on the same time axis. */
 #include <math.h>
 #include <stdio.h>
 
 #include "internal.h"
 #include "plot_kit.h"
 
-/* Layout in px from the top-left corner: one graph */
+/* Layout in px from the top-left corner: the graph, and under it the
+ * delay strip on the same time axis, the times and the axis title below */
 #define LEFT_PX 170             /* the graph's left edge: the station names left of it */
 #define RIGHT_MARGIN_PX 72      /* right of it the distance axis */
 #define TOP_PX 84               /* room above for the title */
-#define BOTTOM_PX 716           /* room below for the times and the axis title */
+#define BOTTOM_PX 680           /* the graph's bottom edge */
+#define STRIP_GAP_PX 18         /* between the graph and the delay strip */
+#define STRIP_H_PX 110          /* the delay strip's height (its bottom 808 px: 92 px
+				   left for the times and the axis title) */
 #define TITLE_X_PX 24           /* the title from either side of the picture */
 #define DISTANCE_TITLE_DX_PX 56 /* the upright distance title right of the graph */
 /* the axes: at most TIME_TICKS times of a round step in minutes across,
@@ -38,6 +43,27 @@
 #define SCHEDULE_MARKER_PX 4    /* the circle's radius */
 #define TIME_LABEL_DX_PX 7      /* the minute right of a departure, left of an arrival */
 #define TIME_LABEL_DY_PX 5      /* below a departure, above an arrival */
+/* an infeasible section: its scheduled line again in the warning colour,
+ * the seconds it lacks left of its middle; a late arrival: a circle where
+ * the driven run arrives, the seconds late right above it (left below where
+ * that would leave the graph) */
+#define INFEASIBLE_LINE_PX 2.6
+#define MARK_LABEL_DX_PX 8
+#define MARK_LABEL_DY_PX 5
+#define LATE_SHOWN_S 0.05       /* late as the text table says it: to the tenth of a
+				   second (an eco run on time may overrun by a rounding) */
+#define LATE_MARKER_PX 5        /* the circle's radius */
+#define LATE_MARKER_LINE_PX 2
+/* the delay strip: 0 to a round step above the largest delay (at most
+ * DELAY_TICKS steps; DELAY_EMPTY_S with nothing late), a share of that
+ * below zero so the zero line stands clear of the frame; a bar for each
+ * late arrival, a grey tick on the zero line for each on time */
+#define DELAY_TICKS 3
+#define DELAY_EMPTY_S 10
+#define DELAY_UNDER_ZERO 0.1
+#define DELAY_BAR_W_PX 10
+#define DELAY_TICK_H_PX 10      /* the on-time tick's height, centred on zero */
+#define DELAY_YLABEL_DX_PX 52   /* the upright axis title left of the strip */
 
 /* round time steps, in minutes */
 static const double steps_min[] = {1, 2, 5, 10, 15, 20, 30, 60, 120, 180, 360, 720};
@@ -46,7 +72,9 @@ struct tt_ctx {
 	const struct ts_timetable *tt;
 	const struct ts_route *rt;
 	const struct ts_train *t;
+	const struct ts_tt_check *chk;
 	const struct ts_sim_result *runs[2];   /* minimum, eco (or NULL) */
+	const double *departs[2];              /* their clock departures (the check's) */
 };
 
 static double tt_pos(const struct tt_ctx *c, size_t k)
@@ -54,16 +82,15 @@ static double tt_pos(const struct tt_ctx *c, size_t k)
 	return c->rt->stops[c->tt->stops[k].route_stop].at_m;
 }
 
-/* Walk run @r on the clock: it departs the first stop on time, each
- * section takes as long as in the run, and it leaves a stop after its
- * dwell but never before the scheduled departure.  With @cr, adds the
- * run (clock s across, position m down) to the path; returns the clock
- * time of the last arrival. */
-static double run_clock(const struct tt_ctx *c, const struct ts_sim_result *r, cairo_t *cr,
-			const struct ts_pk_axes *a)
+/* Walk run @i on the clock: it leaves each stop at the check's departure
+ * (on time, or after the least dwell when late) and each section takes as
+ * long as in the run.  With @cr, adds the run (clock s across, position m
+ * down) to the path; returns the clock time of the last arrival. */
+static double run_clock(const struct tt_ctx *c, int i, cairo_t *cr, const struct ts_pk_axes *a)
 {
 	const struct ts_timetable *tt = c->tt;
-	double leave = tt->stops[0].depart_s;
+	const struct ts_sim_result *r = c->runs[i];
+	double leave = c->departs[i][0];
 	size_t row = 0;
 	if (cr)
 		cairo_move_to(cr, ts_pk_ax_x(a, leave), ts_pk_ax_y(a, tt_pos(c, 0)));
@@ -84,8 +111,7 @@ static double run_clock(const struct tt_ctx *c, const struct ts_sim_result *r, c
 		if (cr)
 			cairo_line_to(cr, ts_pk_ax_x(a, arrive), ts_pk_ax_y(a, tt_pos(c, k + 1)));
 		if (k + 2 < tt->nstops) {
-			double dwell = r->stops[k + 1].departure_s - r->stops[k + 1].arrival_s;
-			leave = fmax(tt->stops[k + 1].depart_s, arrive + dwell);
+			leave = fmax(arrive, c->departs[i][k + 1]);
 			if (cr)
 				cairo_line_to(cr, ts_pk_ax_x(a, leave), ts_pk_ax_y(a, tt_pos(c, k + 1)));
 		}
@@ -118,7 +144,7 @@ static struct ts_pk_axes tt_axes(const struct tt_ctx *c, double *tstep)
 	double t0 = tt->stops[0].depart_s, t1 = tt->stops[tt->nstops - 1].arrive_s;
 	for (int i = 0; i < 2; i++)
 		if (c->runs[i])
-			t1 = fmax(t1, run_clock(c, c->runs[i], NULL, NULL));
+			t1 = fmax(t1, run_clock(c, i, NULL, NULL));
 	double span = t1 - t0;
 	if (!(span > 0))
 		span = TIME_MIN_SPAN_S;
@@ -181,9 +207,21 @@ static void stations(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ct
 	}
 }
 
-/* The schedule: straight between the scheduled times, a circle at each
- * with its minute (arrivals left above, departures right below). */
-static void schedule(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
+/* Section @i of the check is scheduled faster than the train can run it. */
+static int infeasible(const struct tt_ctx *c, size_t i)
+{
+	return c->chk->sections[i].scheduled_s < c->chk->sections[i].eco.minimum_s;
+}
+
+/* The driven run arrives late at the end of section @i. */
+static int late(const struct tt_ctx *c, size_t i)
+{
+	return c->chk->sections[i].late_s >= LATE_SHOWN_S;
+}
+
+/* The schedule: straight between the scheduled times, dashed, but for
+ * the infeasible sections, drawn by infeasible_lines. */
+static void schedule_line(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
 {
 	const struct ts_timetable *tt = c->tt;
 	ts_pk_rgb(cr, TS_PLOT_RGB_SCHEDULE);
@@ -195,12 +233,44 @@ static void schedule(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ct
 			cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[k].depart_s), y);
 			continue;
 		}
-		cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[k].arrive_s), y);
+		if (infeasible(c, k - 1))
+			cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[k].arrive_s), y);
+		else
+			cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[k].arrive_s), y);
 		if (!isnan(tt->stops[k].depart_s))
 			cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[k].depart_s), y);
 	}
 	cairo_stroke(cr);
 	cairo_set_dash(cr, NULL, 0, 0);
+}
+
+/* The scheduled line of each infeasible section in the warning colour;
+ * returns how many there are. */
+static size_t infeasible_lines(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
+{
+	const struct ts_timetable *tt = c->tt;
+	size_t n = 0;
+	ts_pk_rgb(cr, TS_PLOT_RGB_INFEASIBLE);
+	cairo_set_line_width(cr, INFEASIBLE_LINE_PX);
+	cairo_set_dash(cr, ts_pk_dash, 2, 0);
+	for (size_t i = 0; i < c->chk->nsections; i++) {
+		if (!infeasible(c, i))
+			continue;
+		cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[i].depart_s), ts_pk_ax_y(a, tt_pos(c, i)));
+		cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[i + 1].arrive_s),
+			      ts_pk_ax_y(a, tt_pos(c, i + 1)));
+		cairo_stroke(cr);
+		n++;
+	}
+	cairo_set_dash(cr, NULL, 0, 0);
+	return n;
+}
+
+/* A circle at each scheduled time with its minute (arrivals left above,
+ * departures right below). */
+static void schedule_times(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
+{
+	const struct ts_timetable *tt = c->tt;
 	ts_pk_font(cr, PK_FONT_NOTE_PX, 0);
 	for (size_t k = 0; k < tt->nstops; k++) {
 		double y = ts_pk_ax_y(a, tt_pos(c, k));
@@ -223,14 +293,110 @@ static void schedule(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ct
 	}
 }
 
+/* The marks of delay: the seconds each infeasible section lacks left of
+ * the middle of its scheduled line, and where the driven run arrives late
+ * a circle with the seconds late.  Returns how many arrivals are late. */
+static size_t delay_marks(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
+{
+	const struct ts_timetable *tt = c->tt;
+	const struct ts_tt_check *k = c->chk;
+	size_t nlate = 0;
+	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
+	for (size_t i = 0; i < k->nsections; i++) {
+		char buf[48];
+		if (infeasible(c, i)) {
+			double xm = (ts_pk_ax_x(a, tt->stops[i].depart_s) +
+				     ts_pk_ax_x(a, tt->stops[i + 1].arrive_s)) / 2;
+			double ym = (ts_pk_ax_y(a, tt_pos(c, i)) + ts_pk_ax_y(a, tt_pos(c, i + 1))) / 2;
+			snprintf(buf, sizeof buf, "-%.1f s",
+				 k->sections[i].eco.minimum_s - k->sections[i].scheduled_s);
+			ts_pk_rgb(cr, TS_PLOT_RGB_INFEASIBLE);
+			ts_pk_text_boxed(cr, xm - MARK_LABEL_DX_PX, ym, 1, 0.5, buf);
+		}
+		if (!late(c, i))
+			continue;
+		nlate++;
+		double x = ts_pk_ax_x(a, k->driven_arrival_s[i + 1]), y = ts_pk_ax_y(a, tt_pos(c, i + 1));
+		ts_pk_circle(cr, x, y, LATE_MARKER_PX, TS_PLOT_RGB_LATE, LATE_MARKER_LINE_PX);
+		snprintf(buf, sizeof buf, "+%.1f s late", k->sections[i].late_s);
+		ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
+		if (x + MARK_LABEL_DX_PX + ts_pk_text_width(cr, buf) <= a->x1)
+			ts_pk_text_boxed(cr, x + MARK_LABEL_DX_PX, y - MARK_LABEL_DY_PX, 0, 1, buf);
+		else
+			ts_pk_text_boxed(cr, x - MARK_LABEL_DX_PX, y + MARK_LABEL_DY_PX, 1, 0, buf);
+	}
+	return nlate;
+}
+
+/* The delay strip's axes under the graph @g: the same time across, the
+ * delay in s up from a little below zero; its step in s. */
+static struct ts_pk_axes strip_axes(const struct ts_pk_axes *g, const struct tt_ctx *c,
+				    double *dstep)
+{
+	double most = 0;
+	for (size_t i = 0; i < c->chk->nsections; i++)
+		if (late(c, i))
+			most = fmax(most, c->chk->sections[i].late_s);
+	double top = most > 0 ? most : DELAY_EMPTY_S;
+	*dstep = ts_pk_nice_step(top, DELAY_TICKS);
+	top = (double)ts_pk_tick_first(top, *dstep) * *dstep;
+	double y0 = g->y1 + STRIP_GAP_PX;
+	struct ts_pk_axes s = {g->x0, y0, g->x1, y0 + STRIP_H_PX, g->xmin, g->xmax,
+			       -DELAY_UNDER_ZERO * top, top, 0};
+	return s;
+}
+
+/* The delay strip: the driven run's delay at each arrival, a bar when late
+ * and a grey tick on the zero line when on time; with nothing late, says
+ * so.  The times and the time axis's title under it. */
+static void delay_strip(cairo_t *cr, const struct ts_pk_axes *s, double tstep, double dstep,
+			const struct tt_ctx *c, size_t nlate)
+{
+	const struct ts_tt_check *k = c->chk;
+	ts_pk_grid_x(cr, s, tstep, clock_hm);
+	ts_pk_grid_y(cr, s, dstep);
+	ts_pk_xlabel(cr, s, "time (hh:mm)");
+	ts_pk_ylabel(cr, s, DELAY_YLABEL_DX_PX, "delay (s)");
+	ts_pk_clip_to(cr, s);
+	double y0 = ts_pk_crisp(ts_pk_ax_y(s, 0));
+	ts_pk_rgb(cr, PK_RGB_FRAME);
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
+	cairo_move_to(cr, s->x0, y0);
+	cairo_line_to(cr, s->x1, y0);
+	cairo_stroke(cr);
+	for (size_t i = 0; i < k->nsections; i++) {
+		double x = ts_pk_ax_x(s, k->driven_arrival_s[i + 1]);
+		if (late(c, i)) {
+			double top = ts_pk_ax_y(s, k->sections[i].late_s);
+			ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
+			cairo_rectangle(cr, x - DELAY_BAR_W_PX / 2.0, top, DELAY_BAR_W_PX, y0 - top);
+			cairo_fill(cr);
+		} else {
+			double xc = ts_pk_crisp(x);
+			ts_pk_rgb(cr, PK_RGB_STOP);
+			cairo_move_to(cr, xc, y0 - DELAY_TICK_H_PX / 2.0);
+			cairo_line_to(cr, xc, y0 + DELAY_TICK_H_PX / 2.0);
+			cairo_stroke(cr);
+		}
+	}
+	if (!nlate) {
+		ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
+		ts_pk_rgb(cr, PK_RGB_SUBTLE);
+		ts_pk_text_boxed(cr, (s->x0 + s->x1) / 2, (s->y0 + y0) / 2, 0.5, 0.5,
+				 "on time at every stop");
+	}
+	cairo_restore(cr);
+	ts_pk_frame(cr, s);
+}
+
 static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout *lay)
 {
 	const struct tt_ctx *c = vctx;
 	tt_title(cr, c);
-	double tstep;
+	double tstep, dstep;
 	struct ts_pk_axes a = tt_axes(c, &tstep);
-	ts_pk_grid_x(cr, &a, tstep, clock_hm);
-	ts_pk_xlabel(cr, &a, "time (hh:mm)");
+	struct ts_pk_axes s = strip_axes(&a, c, &dstep);
+	ts_pk_grid_x(cr, &a, tstep, NULL);
 	distance_axis(cr, &a);
 	stations(cr, &a, c);
 
@@ -241,25 +407,39 @@ static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout 
 			continue;
 		ts_pk_rgb(cr, col[i]);
 		cairo_set_line_width(cr, PK_DATA_LINE_PX);
-		run_clock(c, c->runs[i], cr, &a);
+		run_clock(c, i, cr, &a);
 		cairo_stroke(cr);
 	}
-	schedule(cr, &a, c);
-	static const struct ts_pk_legend_entry le[3] = {
+	schedule_line(cr, &a, c);
+	size_t ninfeasible = infeasible_lines(cr, &a, c);
+	schedule_times(cr, &a, c);
+	size_t nlate = delay_marks(cr, &a, c);
+	struct ts_pk_legend_entry le[5] = {
 		{"scheduled", TS_PLOT_RGB_SCHEDULE, SCHEDULE_LINE_PX, PK_SWATCH_DASHED},
-		{"minimum-time run", TS_PLOT_RGB_MINIMUM, PK_DATA_LINE_PX, PK_SWATCH_LINE},
-		{"eco run (driven)", TS_PLOT_RGB_ECO, PK_DATA_LINE_PX, PK_SWATCH_LINE}};
-	ts_pk_legend(cr, &a, le, c->runs[1] ? 3 : 2, 0, 1);
+		{"minimum-time run", TS_PLOT_RGB_MINIMUM, PK_DATA_LINE_PX, PK_SWATCH_LINE}};
+	size_t n = 2;
+	if (c->runs[1])
+		le[n++] = (struct ts_pk_legend_entry){"eco run (driven)", TS_PLOT_RGB_ECO,
+						      PK_DATA_LINE_PX, PK_SWATCH_LINE};
+	if (ninfeasible)
+		le[n++] = (struct ts_pk_legend_entry){"infeasible section (s lacking)",
+						      TS_PLOT_RGB_INFEASIBLE, INFEASIBLE_LINE_PX,
+						      PK_SWATCH_DASHED};
+	if (nlate)
+		le[n++] = (struct ts_pk_legend_entry){"late arrival (s late)", TS_PLOT_RGB_LATE,
+						      LATE_MARKER_LINE_PX, PK_SWATCH_CIRCLE};
+	ts_pk_legend(cr, &a, le, n, 0, 1);
 	cairo_restore(cr);
 	ts_pk_frame(cr, &a);
-	lay->nareas = 1;
+	delay_strip(cr, &s, tstep, dstep, c, nlate);
+	lay->nareas = 2;
 	ts_pk_area_of(&a, &lay->area[0]);
+	ts_pk_area_of(&s, &lay->area[1]);
 }
 
 enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt,
 				 const struct ts_route *route, const struct ts_train *train,
-				 const struct ts_sim_result *minimum,
-				 const struct ts_sim_result *eco, struct ts_plot_layout *layout,
+				 const struct ts_tt_check *chk, struct ts_plot_layout *layout,
 				 struct ts_tmp_table *tmps, struct ts_err *e)
 {
 	if (ts_plot_format_of(path) == TS_PLOT_UNKNOWN)
@@ -271,13 +451,18 @@ enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt
 		if (tt->stops[k].route_stop >= route->nstops)
 			return ts_err_set(e, TS_ERR_INPUT, "%s: the timetable is not bound to the route",
 					  path);
-	const struct ts_sim_result *runs[2] = {minimum, eco};
+	if (chk->nsections + 1 != tt->nstops || !chk->sections || !chk->driven_arrival_s)
+		return ts_err_set(e, TS_ERR_INPUT, "%s: the check is not of this timetable", path);
+	/* without eco the driven run is the minimum-time run */
+	const struct ts_sim_result *runs[2] = {chk->eco ? &chk->fastest : &chk->driven,
+					       chk->eco ? &chk->driven : NULL};
 	for (int i = 0; i < 2; i++)
 		if (runs[i] && (runs[i]->nstops != tt->nstops || runs[i]->ntrace < 2))
 			return ts_err_set(e, TS_ERR_INPUT, "%s: the %s run does not match the timetable "
 							   "or has no driving course", path,
-					  i ? "eco" : "minimum-time");
-	struct tt_ctx c = {tt, route, train, {minimum, eco}};
+					  i || !chk->eco ? "driven" : "minimum-time");
+	struct tt_ctx c = {tt, route, train, chk, {runs[0], runs[1]},
+			   {chk->minimum_departure_s, chk->driven_departure_s}};
 	return ts_pk_render(path, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX, draw_timetable,
 			    &c, layout, tmps, e);
 }

@@ -25,7 +25,7 @@ enum ts_plot_format ts_plot_format_of(const char *path);
 #define TS_PLOT_PROFILE_W_PX 1200
 #define TS_PLOT_PROFILE_H_PX 900
 #define TS_PLOT_TIMETABLE_W_PX 1200
-#define TS_PLOT_TIMETABLE_H_PX 800
+#define TS_PLOT_TIMETABLE_H_PX 900
 #define TS_PLOT_EFFORT_W_PX 1200
 #define TS_PLOT_EFFORT_H_PX 800
 
@@ -47,6 +47,8 @@ enum ts_plot_format ts_plot_format_of(const char *path);
 #define TS_PLOT_RGB_SCHEDULE 0x283593  /* timetable: scheduled times */
 #define TS_PLOT_RGB_MINIMUM 0xd62728   /* timetable: the minimum-time run */
 #define TS_PLOT_RGB_ECO 0x2ca02c       /* timetable: the eco run */
+#define TS_PLOT_RGB_INFEASIBLE 0xff8c0a /* timetable: an infeasible section's schedule */
+#define TS_PLOT_RGB_LATE 0x8e24aa      /* timetable: late arrivals, the delay bars */
 #define TS_PLOT_RGB_AVAILABLE 0xd62728 /* effort: the available effort */
 #define TS_PLOT_RGB_RESISTANCE 0x1f5fbf /* effort: total resistance curves */
 
@@ -58,7 +60,8 @@ struct ts_plot_area {
 /**
  * Where a picture put things: its size and the data area of each panel
  * (profile: 0 speed, 1 gradients, 2 curves, 3 energy, and with advice 4
- * the advice strip; timetable and effort diagram: 0 the graph).
+ * the advice strip; timetable: 0 the graph, 1 the delay strip; effort
+ * diagram: 0 the graph).
  */
 struct ts_plot_layout {
 	int width_px, height_px;
@@ -136,15 +139,26 @@ enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *r
 				      struct ts_err *e);
 
 /**
- * The time-distance graph of timetable @tt (bound to @route): distance
- * down the side, time across; the scheduled times, the minimum-time run
- * @minimum and, unless NULL, the driven (eco) run @eco, both recorded runs
- * with the timetable's dwells, each departing no earlier than scheduled.
+ * The time-distance graph of timetable @tt (bound to @route) as checked by
+ * ts_timetable_check into @chk (with record, and with eco also
+ * record_fastest): distance down the side, time across; the scheduled
+ * times, the minimum-time run (@chk->fastest with eco, else @chk->driven)
+ * and with eco the driven (eco) run @chk->driven, both leaving each stop
+ * at the check's clock departures (on time, or after the stop's least
+ * dwell when late).  An infeasible section (scheduled_s < eco.minimum_s)
+ * has its scheduled line in TS_PLOT_RGB_INFEASIBLE with the seconds it
+ * lacks ("-11.8 s"); a late arrival (late_s of at least 0.05 s, late to
+ * the tenth as the text table shows it) a circle in
+ * TS_PLOT_RGB_LATE where the driven run arrives with its delay ("+5.6 s
+ * late"); a legend entry for each kind that occurs.  Under the graph, on
+ * its time axis, the delay strip: the driven run's late_s at each arrival
+ * as bars in TS_PLOT_RGB_LATE over a zero line, or with nothing late the
+ * words "on time at every stop".  A check of another timetable or runs
+ * not recorded are TS_ERR_INPUT.  All arguments are borrowed.
  */
 enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt,
 				 const struct ts_route *route, const struct ts_train *train,
-				 const struct ts_sim_result *minimum,
-				 const struct ts_sim_result *eco, struct ts_plot_layout *layout,
+				 const struct ts_tt_check *chk, struct ts_plot_layout *layout,
 				 struct ts_tmp_table *tmps, struct ts_err *e);
 
 /**

@@ -7,6 +7,7 @@
 #include "check.h"
 
 #include <cairo.h>
+#include <cairo-svg.h>
 #include <dirent.h>
 #include <errno.h>
 #include <stdint.h>
@@ -16,6 +17,9 @@
 #include <unistd.h>
 
 #include "trainsim/trainsim.h"
+
+/* the pictures' font (ts_pk_font) and sizes, to find their text in an SVG */
+#include "plot_kit.h"
 
 static char dir[64];
 
@@ -799,93 +803,312 @@ done:
 	demo_free(rt, t, sim, &r);
 }
 
+/* --- text in an SVG: cairo writes each glyph as a <symbol> outline used
+ * where it stands, so a text is found as the run of <use>s whose outlines
+ * and offsets are those of the same text drawn alone in the pictures' font */
+
+struct glyph_use {
+	const char *outline;   /* the symbol's body, in the document */
+	size_t len;
+	double x, y;
+};
+
+/* The glyph <use>s of @svg in order (at most @max), each with its outline. */
+static size_t glyph_uses(const char *svg, struct glyph_use *out, size_t max)
+{
+	static const char use[] = "<use xlink:href=\"#glyph";
+	size_t n = 0;
+	for (const char *u = strstr(svg, use); u && n < max; u = strstr(u + 1, use)) {
+		const char *id = u + strlen("<use xlink:href=\"#"), *q = strchr(id, '"');
+		char needle[96];
+		if (!q || q - id > 64)
+			continue;
+		snprintf(needle, sizeof needle, "<symbol overflow=\"visible\" id=\"%.*s\">",
+			 (int)(q - id), id);
+		const char *sym = strstr(svg, needle), *x = strstr(q, " x=\""), *y = strstr(q, " y=\"");
+		const char *close = strchr(q, '>');
+		if (!sym || !x || !y || !close || x > close || y > close)
+			continue;
+		const char *body = sym + strlen(needle), *body_end = strstr(body, "</symbol>");
+		if (!body_end)
+			continue;
+		out[n].outline = body;
+		out[n].len = (size_t)(body_end - body);
+		out[n].x = strtod(x + 4, NULL);
+		out[n].y = strtod(y + 4, NULL);
+		n++;
+	}
+	return n;
+}
+
+static cairo_status_t to_sink(void *closure, const unsigned char *data, unsigned int len)
+{
+	FILE *f = closure;
+	return fwrite(data, 1, len, f) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+enum { MAX_USES = 4096 };
+
+/* SVG file @path holds @text drawn in the pictures' font at @size_px
+ * (ts_pk_font, regular): -1 when a file cannot be read. */
+static int svg_has_text(const char *path, const char *text, double size_px)
+{
+	char *ref = NULL;
+	size_t rlen = 0, n;
+	FILE *f = open_memstream(&ref, &rlen);
+	if (!f)
+		return -1;
+	cairo_surface_t *s = cairo_svg_surface_create_for_stream(to_sink, f, 400, 100);
+	cairo_t *cr = cairo_create(s);
+	ts_pk_font(cr, size_px, 0);
+	cairo_move_to(cr, 10, 50);
+	cairo_show_text(cr, text);
+	cairo_destroy(cr);
+	cairo_surface_finish(s);
+	cairo_surface_destroy(s);
+	fclose(f);
+	char *doc = slurp(path, &n);
+	static struct glyph_use want[MAX_USES], got[MAX_USES];
+	size_t nw = ref ? glyph_uses(ref, want, MAX_USES) : 0;
+	size_t ng = doc ? glyph_uses(doc, got, MAX_USES) : 0;
+	int found = doc && ref ? 0 : -1;
+	for (size_t i = 0; found == 0 && nw > 0 && i + nw <= ng; i++) {
+		size_t j = 0;
+		for (; j < nw; j++) {
+			const struct glyph_use *g = &got[i + j], *w = &want[j];
+			if (g->len != w->len || memcmp(g->outline, w->outline, g->len) ||
+			    fabs((g->x - got[i].x) - (w->x - want[0].x)) > 0.01 ||
+			    fabs((g->y - got[i].y) - (w->y - want[0].y)) > 0.01)
+				break;
+		}
+		found = j == nw;
+	}
+	free(ref);
+	free(doc);
+	return found;
+}
+
+static void svg_text_checks(const char *svg, const char *text, int want)
+{
+	int has = svg_has_text(svg, text, PK_FONT_LABEL_PX);
+	CHECK(has == want, "%s %s the text '%s'", svg, want ? "holds" : "does not hold", text);
+}
+
 struct tt_ctx {
 	const struct ts_timetable *tt;
 	const struct ts_route *rt;
 	const struct ts_train *t;
-	const struct ts_sim_result *min, *eco;
+	const struct ts_tt_check *chk;
 };
 
 static enum ts_status render_tt(const char *path, const void *ctx, struct ts_plot_layout *lay,
 				struct ts_err *e)
 {
 	const struct tt_ctx *c = ctx;
-	return ts_plot_timetable(path, c->tt, c->rt, c->t, c->min, c->eco, lay, NULL, e);
+	return ts_plot_timetable(path, c->tt, c->rt, c->t, c->chk, lay, NULL, e);
 }
 
-static void timetable_checks(struct ts_stock *st)
+/* A timetable of @file for the train of @st, checked with @eco, the
+ * courses recorded unless @norecord; 0 when all went well. */
+struct tt_case {
+	struct ts_timetable *tt;
+	struct ts_route *rt;
+	struct ts_train *t;
+	struct ts_sim *sim;
+	struct ts_tt_check chk;
+};
+
+static int tt_case_open(struct tt_case *k, struct ts_stock *st, const char *file, int eco,
+			int norecord)
 {
 	struct ts_err e;
 	ts_err_init(&e);
-	struct ts_timetable *tt = NULL;
-	struct ts_route *rt = NULL;
-	struct ts_train *t = NULL;
-	struct ts_sim *sim = NULL, *rec = NULL;
-	struct ts_sim_result rmin, reco;
-	memset(&rmin, 0, sizeof rmin);
-	memset(&reco, 0, sizeof reco);
-	struct ts_drive drives[8];
-	/* the eco sections own their advice, which the drives borrow */
-	struct ts_eco_section es[8];
-	memset(es, 0, sizeof es);
-	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
-	struct ts_opt_opts oo = TS_OPT_OPTS_INIT;
-	if (ts_timetable_load("timetables/regional_demo.yaml", &tt, &e) ||
-	    ts_route_load(tt->route, &rt, &e) || ts_timetable_bind(tt, rt, &e) ||
-	    ts_train_build(st, tt->train, &t, &e)) {
-		CHECK(0, "regional timetable: %s", e.msg);
+	memset(k, 0, sizeof *k);
+	struct ts_tt_check_opts o = TS_TT_CHECK_OPTS_INIT;
+	o.eco = eco;
+	o.record = !norecord;
+	o.record_fastest = !norecord && eco;
+	if (ts_timetable_load(file, &k->tt, &e) || ts_route_load(k->tt->route, &k->rt, &e) ||
+	    ts_timetable_bind(k->tt, k->rt, &e) || ts_train_build(st, k->tt->train, &k->t, &e) ||
+	    ts_sim_new(k->rt, k->t, &o.sim, &k->sim, &e) ||
+	    ts_timetable_check(k->sim, k->tt, k->rt, k->t, &o, &k->chk, &e)) {
+		CHECK(0, "%s: %s", file, e.msg);
+		return -1;
+	}
+	return 0;
+}
+
+static void tt_case_close(struct tt_case *k)
+{
+	ts_timetable_check_release(&k->chk);
+	ts_sim_free(k->sim);
+	ts_train_free(k->t);
+	ts_route_free(k->rt);
+	ts_timetable_free(k->tt);
+}
+
+/* The delay strip is the layout's second area, under the graph and as wide. */
+static void strip_checks(const char *what, const struct ts_plot_layout *lay)
+{
+	CHECK(lay->nareas == 2, "%s: %zu areas, want the graph and the delay strip", what,
+	      lay->nareas);
+	const struct ts_plot_area *g = &lay->area[0], *s = &lay->area[1];
+	CHECK(s->x0_px == g->x0_px && s->x1_px == g->x1_px && s->y0_px > g->y1_px,
+	      "%s: the delay strip under the graph on its time axis", what);
+}
+
+/* Pixels of colour @rgb in @png outside areas @a and @b. */
+static long outside_both(const char *png, unsigned rgb, const struct ts_plot_area *a,
+			 const struct ts_plot_area *b)
+{
+	struct count ca, cb;
+	if (read_png(png, rgb, a, &ca) || read_png(png, rgb, b, &cb))
+		return -1;
+	/* all = inside a + outside a = inside b + outside b; the areas do not overlap */
+	return ca.outside - cb.inside;
+}
+
+/* The regional service on time: the minimum-time and eco runs, no mark of
+ * delay, and the strip says so. */
+static void timetable_on_time_checks(struct ts_stock *st)
+{
+	struct tt_case k;
+	if (tt_case_open(&k, st, "timetables/regional_demo.yaml", 1, 0))
 		goto done;
-	}
-	for (size_t k = 1; k + 1 < tt->nstops; k++)
-		rt->stops[k].dwell_s = tt->stops[k].depart_s - tt->stops[k].arrive_s;
-	if (tt->nstops > 9 || ts_sim_new(rt, t, &so, &sim, &e)) {
-		CHECK(0, "regional timetable: %s", e.msg);
-		goto done;
-	}
-	for (size_t i = 0; i + 1 < tt->nstops; i++) {
-		double sched = tt->stops[i + 1].arrive_s - tt->stops[i].depart_s;
-		if (ts_opt_eco_section(sim, rt, t, i, sched, &oo, &es[i], &e)) {
-			CHECK(0, "eco section %zu: %s", i, e.msg);
-			goto done;
-		}
-		drives[i] = es[i].eco;
-	}
-	so.record = 1;
-	if (ts_sim_new(rt, t, &so, &rec, &e) || ts_sim_run_drive(rec, NULL, &rmin, &e) ||
-	    ts_sim_run_drive(rec, drives, &reco, &e)) {
-		CHECK(0, "recorded runs: %s", e.msg);
-		goto done;
-	}
-	struct tt_ctx c = {tt, rt, t, &rmin, &reco};
+	/* every section has slack (48.2, 26.2 and 46.4 s, the README's table):
+	 * the eco run arrives on time everywhere */
+	for (size_t i = 0; i < k.chk.nsections; i++)
+		CHECK(k.chk.sections[i].scheduled_s > k.chk.sections[i].eco.minimum_s &&
+			      k.chk.sections[i].late_s < 0.05,
+		      "regional section %zu feasible and on time", i);
+	struct tt_ctx c = {k.tt, k.rt, k.t, &k.chk};
 	struct ts_plot_layout lay;
-	char png[256];
+	char png[256], svg[256];
 	render_all("timetable", render_tt, &c, &lay, png, sizeof png);
 	size_check(png, &lay, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX);
-	/* each run crosses the 632 px high graph diagonally: a few thousand px */
+	strip_checks("on time", &lay);
+	/* each run crosses the 596 px high graph diagonally: a few thousand px */
 	colour_check(png, "minimum-time run", TS_PLOT_RGB_MINIMUM, &lay.area[0], 500);
 	colour_check(png, "eco run", TS_PLOT_RGB_ECO, &lay.area[0], 500);
 	/* thin and dashed, with circles at the times */
 	colour_check(png, "schedule", TS_PLOT_RGB_SCHEDULE, &lay.area[0], 100);
-
-	/* without the eco run: only two colours */
-	c.eco = NULL;
-	char p[256];
-	path_in(p, sizeof p, "timetable_min.png");
-	CHECK(ts_plot_timetable(p, tt, rt, t, &rmin, NULL, &lay, NULL, &e) == TS_OK, "%s", e.msg);
 	struct count n;
-	CHECK(read_png(p, TS_PLOT_RGB_ECO, &lay.area[0], &n) == 0 && n.inside + n.outside == 0,
-	      "no eco run, no eco colour");
-	colour_check(p, "minimum-time run alone", TS_PLOT_RGB_MINIMUM, &lay.area[0], 500);
+	CHECK(read_png(png, TS_PLOT_RGB_INFEASIBLE, &lay.area[0], &n) == 0 &&
+		      n.inside + n.outside == 0, "on time: no infeasible colour");
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[0], &n) == 0 && n.inside + n.outside == 0,
+	      "on time: no late colour");
+	path_in(svg, sizeof svg, "timetable.svg");
+	svg_text_checks(svg, "on time at every stop", 1);
+	svg_text_checks(svg, "late arrival (s late)", 0);
+	svg_text_checks(svg, "infeasible section (s lacking)", 0);
 done:
-	for (size_t i = 0; i < 8; i++)
-		ts_eco_section_release(&es[i]);
-	ts_sim_result_release(&rmin);
-	ts_sim_result_release(&reco);
-	ts_sim_free(rec);
-	ts_sim_free(sim);
-	ts_train_free(t);
-	ts_route_free(rt);
-	ts_timetable_free(tt);
+	tt_case_close(&k);
+}
+
+/* A knock-on delay: the regional service over the same route with its first
+ * section scheduled 450 s (the DB 425 needs 461.8 s there, README) and the
+ * second 490 s (483.8 s needed: 6.2 s slack), 30 s to dwell at Bravo (also
+ * the least a late train dwells there: the route's 60 s, at most the
+ * scheduled dwell); the third 540 s (448.6 s needed: 91.4 s slack). */
+static const char knock_yaml[] =
+	"name: Knock-on delay\n"
+	"train: db_425\n"
+	"route: %s\n"
+	"stops:\n"
+	"  - {name: Alpha, depart: \"08:00:00\"}\n"
+	"  - {name: Bravo, arrive: \"08:07:30\", depart: \"08:08:00\"}\n"
+	"  - {name: Charlie, arrive: \"08:16:10\", depart: \"08:17:00\"}\n"
+	"  - {name: Delta, arrive: \"08:26:00\"}\n";
+
+static void timetable_late_checks(struct ts_stock *st)
+{
+	char route[4096], file[256];
+	if (!realpath("routes/demo.yaml", route)) {
+		CHECK(0, "routes/demo.yaml: %s", strerror(errno));
+		return;
+	}
+	path_in(file, sizeof file, "knock.yaml");
+	FILE *f = fopen(file, "w");
+	CHECK(f != NULL, "write %s", file);
+	if (!f)
+		return;
+	fprintf(f, knock_yaml, route);
+	fclose(f);
+	struct tt_case k;
+	if (tt_case_open(&k, st, file, 0, 0))
+		goto done;
+	const struct ts_tt_section *sc = k.chk.sections;
+	CHECK(k.chk.nsections == 3, "knock-on: %zu sections, want 3", k.chk.nsections);
+	if (k.chk.nsections != 3)
+		goto done;
+	/* section 0 lacks d0 = T0 - 450 s and arrives d0 late; the train then
+	 * leaves Bravo d0 late (arrival 08:07:30 + d0, 30 s dwell: 08:08:00 +
+	 * d0) and section 1 with 490 - T1 of slack arrives
+	 * d1 = d0 - (490 - T1) late, a knock-on delay; section 2 on time */
+	double d0 = sc[0].eco.minimum_s - 450, d1 = d0 - (490 - sc[1].eco.minimum_s);
+	CHECK(sc[0].scheduled_s < sc[0].eco.minimum_s, "knock-on: section 0 infeasible");
+	CHECK(sc[1].scheduled_s >= sc[1].eco.minimum_s, "knock-on: section 1 feasible");
+	CHECK_NEAR(sc[0].late_s, d0, 1e-6, 0, "knock-on: section 0 late by what it lacks");
+	CHECK_NEAR(sc[1].late_s, d1, 1e-6, 0, "knock-on: section 1 late, carried in");
+	CHECK(d1 >= 0.05 && sc[2].late_s < 0.05, "knock-on: late at Charlie, on time at Delta");
+	struct tt_ctx c = {k.tt, k.rt, k.t, &k.chk};
+	struct ts_plot_layout lay;
+	char png[256], svg[256], text[64];
+	render_all("knock", render_tt, &c, &lay, png, sizeof png);
+	size_check(png, &lay, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX);
+	strip_checks("knock-on", &lay);
+	/* without eco: the minimum-time run alone, no eco colour */
+	struct count n;
+	CHECK(read_png(png, TS_PLOT_RGB_ECO, &lay.area[0], &n) == 0 && n.inside + n.outside == 0,
+	      "no eco run, no eco colour");
+	colour_check(png, "minimum-time run alone", TS_PLOT_RGB_MINIMUM, &lay.area[0], 500);
+	/* the infeasible section's scheduled line: 14.6 km of the 42 km down
+	 * the 596 px graph, about 200 px, dashed 2.6 px wide, and its legend */
+	colour_check(png, "infeasible section", TS_PLOT_RGB_INFEASIBLE, &lay.area[0], 150);
+	/* the delay bars: two of 10 px (9 whole columns), the smaller d1 =
+	 * 5.6 s high in a strip of 110 px from a tenth of its top below zero
+	 * to its top, at most twice d0 = 11.8 s (a round step up): at least
+	 * 110 x 5.6 / (1.1 x 23.6) = 23 px, so 2 x 9 x 23 = 414 px */
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[1], &n) == 0 && n.inside >= 414,
+	      "the delay bars: %ld px in the strip, want at least 414", n.inside);
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[0], &n) == 0 && n.inside >= 20,
+	      "the late arrivals marked in the graph: %ld px, want at least 20", n.inside);
+	CHECK(outside_both(png, TS_PLOT_RGB_LATE, &lay.area[0], &lay.area[1]) == 0,
+	      "the late colour only in the graph and the strip");
+	path_in(svg, sizeof svg, "knock.svg");
+	snprintf(text, sizeof text, "-%.1f s", sc[0].eco.minimum_s - sc[0].scheduled_s);
+	svg_text_checks(svg, text, 1);
+	for (int i = 0; i < 2; i++) {
+		snprintf(text, sizeof text, "+%.1f s late", sc[i].late_s);
+		svg_text_checks(svg, text, 1);
+	}
+	svg_text_checks(svg, "infeasible section (s lacking)", 1);
+	svg_text_checks(svg, "late arrival (s late)", 1);
+	svg_text_checks(svg, "on time at every stop", 0);
+	/* the feasible sections lack nothing */
+	snprintf(text, sizeof text, "-%.1f s", sc[1].eco.minimum_s - sc[1].scheduled_s);
+	svg_text_checks(svg, text, 0);
+
+	/* a check not of this timetable, and one without its courses: refused, no file */
+	char p[256];
+	struct ts_err e;
+	struct ts_tt_check none;
+	memset(&none, 0, sizeof none);
+	path_in(p, sizeof p, "knock_bad.svg");
+	ts_err_init(&e);
+	CHECK(ts_plot_timetable(p, k.tt, k.rt, k.t, &none, NULL, NULL, &e) == TS_ERR_INPUT,
+	      "an empty check: TS_ERR_INPUT");
+	CHECK(access(p, F_OK) != 0, "an empty check: no file");
+	tt_case_close(&k);
+	if (tt_case_open(&k, st, file, 0, 1))
+		goto done;
+	ts_err_init(&e);
+	CHECK(ts_plot_timetable(p, k.tt, k.rt, k.t, &k.chk, NULL, NULL, &e) == TS_ERR_INPUT,
+	      "a check without its courses: TS_ERR_INPUT");
+	CHECK(strstr(e.msg, "has no driving course") != NULL, "no courses: message '%s'", e.msg);
+	CHECK(access(p, F_OK) != 0, "a check without its courses: no file");
+done:
+	tt_case_close(&k);
 }
 
 struct effort_ctx {
@@ -1200,7 +1423,8 @@ int main(void)
 	profile_checks(st);
 	band_checks(st);
 	advice_checks(st);
-	timetable_checks(st);
+	timetable_on_time_checks(st);
+	timetable_late_checks(st);
 	effort_checks(st);
 	loadtable_checks(st);
 	path_checks(st);
