@@ -43,7 +43,7 @@
 #define SCHEDULE_MARKER_PX 4    /* the circle's radius */
 #define TIME_LABEL_DX_PX 7      /* the minute right of a departure, left of an arrival */
 #define TIME_LABEL_DY_PX 5      /* below a departure, above an arrival */
-/* an infeasible section: its scheduled line again in the warning colour,
+/* an infeasible section: its scheduled line in the warning colour instead,
  * the seconds it lacks left of its middle; a late arrival: a circle where
  * the driven run arrives, the seconds late right above it (left below where
  * that would leave the graph) */

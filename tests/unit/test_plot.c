@@ -1,7 +1,8 @@
 /* test_plot.c - pictures: each plot rendered to PNG and read back (its
  * size; every data colour covers a plausible number of pixels inside its
  * panel and none outside; the run profile's bands, its advice strip and a
- * load table's start-limited stretches where they belong),
+ * load table's start-limited stretches where they belong, the timetable's
+ * delay strip and marks of delay), the marks' texts found in the SVG,
  * SVG well-formed, two renders byte-identical in every format, and bad
  * names and paths rejected with no file left behind. */
 #include "check.h"
