@@ -198,6 +198,19 @@ static void json_stops_sections(struct ts_json *j, const struct ts_route *rt,
 		ts_json_close(j, '}');
 	}
 	ts_json_close(j, ']');
+	ts_json_open(j, "passes", '[');
+	for (size_t k = 0; k < r->npasses; k++) {
+		const struct ts_pass_result *p = &r->passes[k];
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "name", p->name);
+		ts_json_num(j, "position_m", p->position_m);
+		ts_json_num(j, "chainage_m", ts_route_chainage(rt, p->position_m));
+		ts_json_num(j, "distance_m", ts_route_distance_run(rt, p->position_m));
+		ts_json_num(j, "time_s", p->time_s);
+		ts_json_num(j, "speed_kmh", ts_kmh(p->speed_mps));
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
 	ts_json_open(j, "sections", '[');
 	for (size_t i = 0; i < r->nsections; i++) {
 		const struct ts_section_result *s = &r->sections[i];

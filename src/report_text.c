@@ -167,6 +167,18 @@ static void text_stops(struct ts_buf *b, const struct ts_route *rt, const struct
 				      c_km, run_km, a, i + 1 < r->nstops ? d : "",
 				      r->sections[i - 1].running_time_s,
 				      ts_kwh(r->sections[i - 1].energy_input_J));
+		/* the stops passed before the next one: the time in both columns */
+		for (size_t k = 0; i + 1 < r->nstops && k < r->npasses; k++) {
+			const struct ts_pass_result *p = &r->passes[k];
+			if (!(p->position_m > s->position_m && p->position_m < r->stops[i + 1].position_m))
+				continue;
+			hms(a, sizeof a, p->time_s);
+			ts_buf_printf(b, "%-20s %11.3f %10.3f %10s %10s  passed at %.1f km/h\n", p->name,
+				      ts_route_chainage(rt, p->position_m) / 1000,
+				      ts_route_distance_run(rt, p->position_m) / 1000,
+				      isnan(p->time_s) ? "" : a, isnan(p->time_s) ? "" : a,
+				      ts_kmh(p->speed_mps));
+		}
 	}
 }
 
