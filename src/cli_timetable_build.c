@@ -225,8 +225,8 @@ static void write_timetable(struct ts_buf *b, const struct args *a, const struct
 	char supp[96];
 	supplement_text(supp, sizeof supp, tt);
 	ts_buf_printf(b, "# Built by `trainsim timetable build` from the technical minimum\n"
-			 "# running time of %s on %s%s.\n", a->c.train_spec, rt->name,
-		      rt->reversed ? ", run the other way" : "");
+			 "# running time of %s over\n#   %s%s.\n", a->c.train_spec, rt->name,
+		      rt->reversed ? ",\n#   run the other way" : "");
 	ts_buf_printf(b, "# Each section: its minimum + %s (UIC 451-1), the arrival rounded\n"
 			 "# up to %g s, the departure after %s rounded up; a stop passed at\n"
 			 "# its share of the section's time, rounded up.  Feasible by\n"
