@@ -2,8 +2,10 @@
  * (el18 pulling wagon_4x18t, without and with a 60 km/h minimum speed) and
  * along routes/ostsachsen.yaml (50 km/h), a 6 x 6 steady load table,
  * timetable --eco on the regional timetable and on the 101.8 km section of
- * routes/ostsachsen.yaml.  Prints the median wall time per search, the
- * evaluations used and, for the long section, the peak resident memory. */
+ * routes/ostsachsen.yaml, and a timetable built and checked for the ten
+ * stops of routes/ostsachsen_stations.yaml in both directions.  Prints the
+ * median wall time per search, the evaluations used and, for the long
+ * section, the peak resident memory. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -173,6 +175,61 @@ static void bench_eco_long(struct ts_stock *st, const struct ts_route *r)
 	ts_train_free(t);
 }
 
+/* A timetable built from the minimum running time (5 %, 30 s) for all ten
+ * stops of @file and checked against it, once each way: the route read,
+ * reversed, the train made, both timetables built and checked (target:
+ * under 100 ms for the two) */
+static void bench_build(const char *file)
+{
+	enum { RUNS = 11 };
+	double dt[RUNS];
+	int feasible = 1;
+	for (int k = 0; k < RUNS; k++) {
+		struct ts_err e;
+		ts_err_init(&e);
+		double t0 = now();
+		struct ts_route *file_rt, *rev = NULL;
+		struct ts_stock *st = ts_stock_open("rolling_stock");
+		struct ts_train *t = NULL;
+		if (ts_route_load(file, &file_rt, &e) || ts_route_reverse(file_rt, &rev, &e) ||
+		    ts_train_build(st, "db_425", &t, &e)) {
+			printf("%s: %s\n", file, e.msg);
+			return;
+		}
+		const struct ts_route *way[2] = {file_rt, rev};
+		for (int w = 0; w < 2; w++) {
+			struct ts_sim *sim = NULL;
+			struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+			struct ts_tt_build_opts bo = TS_TT_BUILD_OPTS_INIT;
+			struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
+			struct ts_timetable *tt = NULL;
+			struct ts_tt_check c = {0};
+			bo.depart_s = 7 * 3600;
+			bo.supplement_percent = 5;
+			bo.round_s = 30;
+			if (ts_sim_new(way[w], t, &so, &sim, &e) ||
+			    ts_timetable_build(sim, way[w], &bo, &tt, NULL, &e) ||
+			    ts_timetable_check(sim, tt, way[w], t, &co, &c, &e)) {
+				printf("%s: %s\n", file, e.msg);
+				return;
+			}
+			feasible &= c.totals.feasible;
+			ts_timetable_check_release(&c);
+			ts_timetable_free(tt);
+			ts_sim_free(sim);
+		}
+		dt[k] = now() - t0;
+		ts_train_free(t);
+		ts_stock_free(st);
+		ts_route_free(rev);
+		ts_route_free(file_rt);
+	}
+	qsort(dt, RUNS, sizeof *dt, cmp);
+	printf("%-44s median %7.1f ms for both ways, %s (target: under 100 ms)\n",
+	       "timetable build + check, Ostsachsen 10 stops", dt[RUNS / 2] * 1e3,
+	       feasible ? "feasible" : "NOT FEASIBLE");
+}
+
 int main(void)
 {
 	struct ts_err e;
@@ -187,6 +244,7 @@ int main(void)
 	bench("maxload along the demo line, min 60 km/h", st, demo, 60 / 3.6);
 	bench_table(st);
 	bench_eco("timetables/regional_demo.yaml");
+	bench_build("routes/ostsachsen_stations.yaml");
 	/* the real East Saxony line, 101.8 km, 286 gradient pieces (target: under
 	 * 0.5 s a search) */
 	struct ts_route *ost;
