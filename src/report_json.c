@@ -369,6 +369,7 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 	ts_json_str(&j, "timetable", tt->name);
 	ts_json_str(&j, "route", rt->name);
 	ts_report_direction(&j, rt);
+	ts_json_bool(&j, "direction_from_stops", tt->reverse_from_order);
 	ts_json_str(&j, "train", t->spec);
 	ts_report_vehicle_files(&j, t);
 	ts_json_str(&j, "energy_input_is", ts_report_diesel(t) ? "fuel" : "pantograph");

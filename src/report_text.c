@@ -352,8 +352,9 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 {
 	ts_buf_printf(b, "timetable  %s\nroute      %s\n", tt->name, rt->name);
 	if (rt->reversed)
-		ts_buf_printf(b, "direction  reverse (positions: the reversed chainage, %.3f km - "
-			      "the route's)\n", rt->length_m / 1000);
+		ts_buf_printf(b, "direction  reverse%s (positions: the reversed chainage, %.3f km - "
+			      "the route's)\n", tt->reverse_from_order ? ", from the order of its stops" : "",
+			      rt->length_m / 1000);
 	ts_buf_printf(b, "train      %s\n\n", t->spec);
 	ts_buf_printf(b, "%-10s %-10s %9s %9s %8s %7s %10s", "from", "to", "sched s", "min s",
 		      "slack s", "slack%", "min kWh");
