@@ -26,9 +26,15 @@ static enum ts_status open_tt(const char *file, struct tt_run *u, struct ts_err 
 	u->st = ts_stock_open("rolling_stock");
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	enum ts_status s;
-	if ((s = ts_timetable_load(file, &u->tt, e)) || (s = ts_route_load(u->tt->route, &u->rt, e)) ||
-	    (s = ts_timetable_bind(u->tt, u->rt, e)) || (s = ts_train_build(u->st, u->tt->train, &u->t, e)))
+	struct ts_route *file_rt = NULL;
+	/* the route the timetable runs: its stops served, the others passed */
+	if ((s = ts_timetable_load(file, &u->tt, e)) || (s = ts_route_load(u->tt->route, &file_rt, e)) ||
+	    (s = ts_timetable_route(u->tt, file_rt, 0, &u->rt, e)) ||
+	    (s = ts_train_build(u->st, u->tt->train, &u->t, e))) {
+		ts_route_free(file_rt);
 		return s;
+	}
+	ts_route_free(file_rt);
 	return ts_sim_new(u->rt, u->t, &so, &u->sim, e);
 }
 
