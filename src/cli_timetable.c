@@ -43,10 +43,14 @@ static const char usage[] =
 	"                        and the pictures with relative names into DIR as one set,\n"
 	"                        which replaces what DIR held only when it is whole\n"
 	"  --plot FILE           draw the time-distance graph (distance down the side, time\n"
-	"                        across): the scheduled times, the minimum-time run and\n"
-	"                        with --eco the eco run, as FILE.svg, FILE.png or FILE.pdf\n"
-	"                        (the name's ending chooses); may be repeated; with --out\n"
-	"                        a relative FILE goes into DIR\n";
+	"                        across): the stops served and passed, the scheduled and\n"
+	"                        passing times, the minimum-time run and with --eco the\n"
+	"                        eco run; infeasible sections in orange with the seconds\n"
+	"                        they lack, late arrivals and passes circled with the\n"
+	"                        seconds late, and underneath a strip of the delay at\n"
+	"                        each; as FILE.svg, FILE.png or FILE.pdf (the name's\n"
+	"                        ending chooses); may be repeated; with --out a relative\n"
+	"                        FILE goes into DIR\n";
 
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
        OPT_MIN_START_ACCEL, OPT_ADVICE_CSV, OPT_SECTIONS_CSV };

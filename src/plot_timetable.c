@@ -1,7 +1,8 @@
 /* plot_timetable.c - the time-distance graph of a checked timetable:
- * distance down the side, time across, the scheduled times and the recorded
- * runs on the check's clock, infeasible and late sections marked; under it
- * the driven run's delay at each arrival on the same time axis. */
+ * distance down the side, time across, the stops served and passed, the
+ * scheduled and passing times and the recorded runs on the check's clock,
+ * infeasible sections and late arrivals and passes marked; under it the
+ * driven run's delay at each arrival and timed pass on the same time axis. */
 #include <math.h>
 #include <stdio.h>
 
@@ -38,11 +39,18 @@
 #define STATION_FONT_PX 13      /* the name, shrunk to fit left of the graph ... */
 #define STATION_FONT_MIN_PX 8   /* ... down to this size */
 #define STATION_NAME_MARGIN_PX 24 /* left of the names */
+/* a stop passed: its line lighter and dotted, its name "NAME (pass)"
+ * smaller and grey; labelled when clear of the station labelled above it
+ * and of the served stop below it (which keeps its label) */
+#define RGB_PASS 0xc3c3c3
+static const double pass_dots[2] = {2, 3}; /* on, off in px */
 /* the schedule: dashed, a circle at each time, the minute beside it */
 #define SCHEDULE_LINE_PX 1.6
 #define SCHEDULE_MARKER_PX 4    /* the circle's radius */
 #define TIME_LABEL_DX_PX 7      /* the minute right of a departure, left of an arrival */
 #define TIME_LABEL_DY_PX 5      /* below a departure, above an arrival */
+#define PASS_MARKER_PX 3        /* a passing time's circle (its minute right above it,
+				   left below when the pass is late) */
 /* an infeasible section: its scheduled line in the warning colour instead,
  * the seconds it lacks left of its middle; a late arrival: a circle where
  * the driven run arrives, the seconds late right above it (left below where
@@ -57,7 +65,8 @@
 /* the delay strip: 0 to a round step above the largest delay (at most
  * DELAY_TICKS steps; DELAY_EMPTY_S with nothing late), a share of that
  * below zero so the zero line stands clear of the frame; a bar for each
- * late arrival, a grey tick on the zero line for each on time */
+ * late arrival or timed pass, a grey tick on the zero line for each on
+ * time */
 #define DELAY_TICKS 3
 #define DELAY_EMPTY_S 10
 #define DELAY_UNDER_ZERO 0.1
@@ -80,6 +89,18 @@ struct tt_ctx {
 static double tt_pos(const struct tt_ctx *c, size_t k)
 {
 	return c->rt->stops[c->tt->stops[k].route_stop].at_m;
+}
+
+/* The route's pass @k has a passing time in the timetable. */
+static int timed(const struct tt_ctx *c, size_t k)
+{
+	return !isnan(c->chk->passes[k].scheduled_s);
+}
+
+/* The driven run passes the route's pass @k after its passing time. */
+static int late_pass(const struct tt_ctx *c, size_t k)
+{
+	return timed(c, k) && c->chk->passes[k].late_s >= LATE_SHOWN_S;
 }
 
 /* Walk run @i on the clock: it leaves each stop at the check's departure
@@ -178,32 +199,72 @@ static void distance_axis(cairo_t *cr, const struct ts_pk_axes *a)
 	ts_pk_ylabel_right(cr, a, DISTANCE_TITLE_DX_PX, "distance (km)");
 }
 
-/* The stations: a line across with the name and km at the left. */
+/* A station's line across the graph @a at height @y with its tick at the
+ * left: a stop served in the station grey, a stop passed lighter and
+ * dotted. */
+static void station_line(cairo_t *cr, const struct ts_pk_axes *a, double y, int pass)
+{
+	ts_pk_rgb(cr, pass ? RGB_PASS : RGB_STATION);
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
+	if (pass)
+		cairo_set_dash(cr, pass_dots, 2, 0);
+	cairo_move_to(cr, a->x0, y);
+	cairo_line_to(cr, a->x1, y);
+	cairo_stroke(cr);
+	cairo_set_dash(cr, NULL, 0, 0);
+	ts_pk_tick_left(cr, a, y);
+}
+
+/* A station's name above its line at @y left of the graph, its chainage
+ * below: a stop served in bold, a stop passed as "NAME (pass)" smaller and
+ * grey. */
+static void station_label(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c,
+			  double y, const char *name, double at_m, int pass)
+{
+	char label[96], km[32];
+	snprintf(label, sizeof label, pass ? "%s (pass)" : "%s", name);
+	snprintf(km, sizeof km, "%.1f km", ts_route_chainage(c->rt, at_m) / 1000);
+	double x = a->x0 - STATION_LABEL_DX_PX;
+	ts_pk_rgb(cr, pass ? PK_RGB_SUBTLE : PK_RGB_TEXT);
+	ts_pk_fit_font(cr, label, pass ? PK_FONT_NOTE_PX : STATION_FONT_PX, STATION_FONT_MIN_PX,
+		       !pass, LEFT_PX - STATION_NAME_MARGIN_PX);
+	ts_pk_text(cr, x, y - STATION_NAME_DY_PX, 1, 1, label);
+	ts_pk_rgb(cr, PK_RGB_SUBTLE);
+	ts_pk_font(cr, PK_FONT_NOTE_PX, 0);
+	ts_pk_text(cr, x, y + STATION_KM_DY_PX, 1, 0, km);
+}
+
+/* The stations: the stops served and, between them, the route's stops
+ * passed, each a line across with its name and chainage at the left.  A
+ * stop served this near the one served labelled above it is not labelled
+ * (the last always is); a stop passed is labelled when as far from the
+ * station labelled above it and from the next stop served, if that is. */
 static void stations(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
 {
 	const struct ts_timetable *tt = c->tt;
-	double last_y = -1e9;
+	const struct ts_route *rt = c->rt;
+	double last_y = -1e9, last_any_y = -1e9;
 	for (size_t k = 0; k < tt->nstops; k++) {
 		double y = ts_pk_crisp(ts_pk_ax_y(a, tt_pos(c, k)));
-		ts_pk_rgb(cr, RGB_STATION);
-		cairo_set_line_width(cr, PK_HAIRLINE_PX);
-		cairo_move_to(cr, a->x0, y);
-		cairo_line_to(cr, a->x1, y);
-		cairo_stroke(cr);
-		ts_pk_tick_left(cr, a, y);
-		if (y - last_y < STATION_LABEL_GAP_PX && k + 1 < tt->nstops)
-			continue;
-		char buf[32];
-		snprintf(buf, sizeof buf, "%.1f km", tt_pos(c, k) / 1000);
-		ts_pk_rgb(cr, PK_RGB_TEXT);
-		ts_pk_fit_font(cr, tt->stops[k].name, STATION_FONT_PX, STATION_FONT_MIN_PX, 1,
-			       LEFT_PX - STATION_NAME_MARGIN_PX);
-		double x = a->x0 - STATION_LABEL_DX_PX;
-		ts_pk_text(cr, x, y - STATION_NAME_DY_PX, 1, 1, tt->stops[k].name);
-		ts_pk_rgb(cr, PK_RGB_SUBTLE);
-		ts_pk_font(cr, PK_FONT_NOTE_PX, 0);
-		ts_pk_text(cr, x, y + STATION_KM_DY_PX, 1, 0, buf);
-		last_y = y;
+		station_line(cr, a, y, 0);
+		if (y - last_y >= STATION_LABEL_GAP_PX || k + 1 == tt->nstops) {
+			station_label(cr, a, c, y, tt->stops[k].name, tt_pos(c, k), 0);
+			last_y = last_any_y = y;
+		}
+		if (k + 1 == tt->nstops)
+			break;
+		double y_next = ts_pk_crisp(ts_pk_ax_y(a, tt_pos(c, k + 1)));
+		int next_labelled = y_next - last_y >= STATION_LABEL_GAP_PX || k + 2 == tt->nstops;
+		size_t first, np = ts_route_section_passes(rt, k, &first);
+		for (size_t j = first; j < first + np; j++) {
+			double yp = ts_pk_crisp(ts_pk_ax_y(a, rt->passes[j].at_m));
+			station_line(cr, a, yp, 1);
+			if (yp - last_any_y < STATION_LABEL_GAP_PX ||
+			    (next_labelled && y_next - yp < STATION_LABEL_GAP_PX))
+				continue;
+			station_label(cr, a, c, yp, rt->passes[j].name, rt->passes[j].at_m, 1);
+			last_any_y = yp;
+		}
 	}
 }
 
@@ -219,8 +280,43 @@ static int late(const struct tt_ctx *c, size_t i)
 	return c->chk->sections[i].late_s >= LATE_SHOWN_S;
 }
 
-/* The schedule: straight between the scheduled times, dashed, but for
- * the infeasible sections, drawn by infeasible_lines. */
+/* Section @i on the schedule: to each of its passing times, in running
+ * order, on the path (the arrival is the caller's). */
+static void pass_points(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c,
+			size_t i)
+{
+	size_t first, np = ts_route_section_passes(c->rt, i, &first);
+	for (size_t j = first; j < first + np; j++)
+		if (timed(c, j))
+			cairo_line_to(cr, ts_pk_ax_x(a, c->chk->passes[j].scheduled_s),
+				      ts_pk_ax_y(a, c->chk->passes[j].position_m));
+}
+
+/* The scheduled clock time at position @x_m of section @i: straight
+ * between its departure, its passing times and its arrival. */
+static double scheduled_at(const struct tt_ctx *c, size_t i, double x_m)
+{
+	const struct ts_timetable *tt = c->tt;
+	double t0 = tt->stops[i].depart_s, p0 = tt_pos(c, i);
+	size_t first, np = ts_route_section_passes(c->rt, i, &first);
+	for (size_t j = first; j <= first + np; j++) {
+		double t1 = tt->stops[i + 1].arrive_s, p1 = tt_pos(c, i + 1);
+		if (j < first + np) {
+			if (!timed(c, j))
+				continue;
+			t1 = c->chk->passes[j].scheduled_s;
+			p1 = c->chk->passes[j].position_m;
+		}
+		if (x_m <= p1 || j == first + np)
+			return p1 > p0 ? t0 + (t1 - t0) * (x_m - p0) / (p1 - p0) : t1;
+		t0 = t1;
+		p0 = p1;
+	}
+	return t0;
+}
+
+/* The schedule: straight between the scheduled and passing times, dashed,
+ * but for the infeasible sections, drawn by infeasible_lines. */
 static void schedule_line(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
 {
 	const struct ts_timetable *tt = c->tt;
@@ -233,10 +329,12 @@ static void schedule_line(cairo_t *cr, const struct ts_pk_axes *a, const struct 
 			cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[k].depart_s), y);
 			continue;
 		}
-		if (infeasible(c, k - 1))
+		if (infeasible(c, k - 1)) {
 			cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[k].arrive_s), y);
-		else
+		} else {
+			pass_points(cr, a, c, k - 1);
 			cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[k].arrive_s), y);
+		}
 		if (!isnan(tt->stops[k].depart_s))
 			cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[k].depart_s), y);
 	}
@@ -257,6 +355,7 @@ static size_t infeasible_lines(cairo_t *cr, const struct ts_pk_axes *a, const st
 		if (!infeasible(c, i))
 			continue;
 		cairo_move_to(cr, ts_pk_ax_x(a, tt->stops[i].depart_s), ts_pk_ax_y(a, tt_pos(c, i)));
+		pass_points(cr, a, c, i);
 		cairo_line_to(cr, ts_pk_ax_x(a, tt->stops[i + 1].arrive_s),
 			      ts_pk_ax_y(a, tt_pos(c, i + 1)));
 		cairo_stroke(cr);
@@ -267,7 +366,8 @@ static size_t infeasible_lines(cairo_t *cr, const struct ts_pk_axes *a, const st
 }
 
 /* A circle at each scheduled time with its minute (arrivals left above,
- * departures right below). */
+ * departures right below), a smaller one at each passing time (right above
+ * it, left below when the pass is late: delay_marks labels right above). */
 static void schedule_times(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
 {
 	const struct ts_timetable *tt = c->tt;
@@ -291,23 +391,52 @@ static void schedule_times(cairo_t *cr, const struct ts_pk_axes *a, const struct
 				ts_pk_text_boxed(cr, x - dx, y - dy, 1, 1, buf);
 		}
 	}
+	for (size_t k = 0; k < c->chk->npasses; k++) {
+		if (!timed(c, k))
+			continue;
+		const struct ts_tt_pass_check *p = &c->chk->passes[k];
+		double x = ts_pk_ax_x(a, p->scheduled_s), y = ts_pk_ax_y(a, p->position_m);
+		ts_pk_circle(cr, x, y, PASS_MARKER_PX, TS_PLOT_RGB_SCHEDULE, SCHEDULE_LINE_PX);
+		char buf[16];
+		ts_clock(buf, sizeof buf, p->scheduled_s);
+		ts_pk_rgb(cr, PK_RGB_TEXT);
+		if (late_pass(c, k))
+			ts_pk_text_boxed(cr, x - TIME_LABEL_DX_PX, y + TIME_LABEL_DY_PX, 1, 0, buf);
+		else
+			ts_pk_text_boxed(cr, x + TIME_LABEL_DX_PX, y - TIME_LABEL_DY_PX, 0, 1, buf);
+	}
+}
+
+/* A late mark: a circle where the driven run is at @x, @y, and @late_s
+ * right above it (left below where that would leave the graph). */
+static void late_mark(cairo_t *cr, const struct ts_pk_axes *a, double x, double y, double late_s)
+{
+	char buf[48];
+	ts_pk_circle(cr, x, y, LATE_MARKER_PX, TS_PLOT_RGB_LATE, LATE_MARKER_LINE_PX);
+	snprintf(buf, sizeof buf, "+%.1f s late", late_s);
+	ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
+	if (x + MARK_LABEL_DX_PX + ts_pk_text_width(cr, buf) <= a->x1)
+		ts_pk_text_boxed(cr, x + MARK_LABEL_DX_PX, y - MARK_LABEL_DY_PX, 0, 1, buf);
+	else
+		ts_pk_text_boxed(cr, x - MARK_LABEL_DX_PX, y + MARK_LABEL_DY_PX, 1, 0, buf);
 }
 
 /* The marks of delay: the seconds each infeasible section lacks left of
- * the middle of its scheduled line, and where the driven run arrives late
- * a circle with the seconds late.  Returns how many arrivals are late. */
-static size_t delay_marks(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c)
+ * the middle of its scheduled line, and where the driven run arrives or
+ * passes late a circle with the seconds late.  Counts the late arrivals
+ * into *@nlate and the late passes into *@nlate_pass. */
+static void delay_marks(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ctx *c,
+			size_t *nlate, size_t *nlate_pass)
 {
-	const struct ts_timetable *tt = c->tt;
 	const struct ts_tt_check *k = c->chk;
-	size_t nlate = 0;
+	*nlate = *nlate_pass = 0;
 	ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
 	for (size_t i = 0; i < k->nsections; i++) {
-		char buf[48];
 		if (infeasible(c, i)) {
-			double xm = (ts_pk_ax_x(a, tt->stops[i].depart_s) +
-				     ts_pk_ax_x(a, tt->stops[i + 1].arrive_s)) / 2;
-			double ym = (ts_pk_ax_y(a, tt_pos(c, i)) + ts_pk_ax_y(a, tt_pos(c, i + 1))) / 2;
+			/* the middle in distance, on the line through the passing times */
+			double pm = (tt_pos(c, i) + tt_pos(c, i + 1)) / 2;
+			double xm = ts_pk_ax_x(a, scheduled_at(c, i, pm)), ym = ts_pk_ax_y(a, pm);
+			char buf[48];
 			snprintf(buf, sizeof buf, "-%.1f s",
 				 k->sections[i].eco.minimum_s - k->sections[i].scheduled_s);
 			ts_pk_rgb(cr, TS_PLOT_RGB_INFEASIBLE);
@@ -315,17 +444,17 @@ static size_t delay_marks(cairo_t *cr, const struct ts_pk_axes *a, const struct 
 		}
 		if (!late(c, i))
 			continue;
-		nlate++;
-		double x = ts_pk_ax_x(a, k->driven_arrival_s[i + 1]), y = ts_pk_ax_y(a, tt_pos(c, i + 1));
-		ts_pk_circle(cr, x, y, LATE_MARKER_PX, TS_PLOT_RGB_LATE, LATE_MARKER_LINE_PX);
-		snprintf(buf, sizeof buf, "+%.1f s late", k->sections[i].late_s);
-		ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
-		if (x + MARK_LABEL_DX_PX + ts_pk_text_width(cr, buf) <= a->x1)
-			ts_pk_text_boxed(cr, x + MARK_LABEL_DX_PX, y - MARK_LABEL_DY_PX, 0, 1, buf);
-		else
-			ts_pk_text_boxed(cr, x - MARK_LABEL_DX_PX, y + MARK_LABEL_DY_PX, 1, 0, buf);
+		(*nlate)++;
+		late_mark(cr, a, ts_pk_ax_x(a, k->driven_arrival_s[i + 1]),
+			  ts_pk_ax_y(a, tt_pos(c, i + 1)), k->sections[i].late_s);
 	}
-	return nlate;
+	for (size_t j = 0; j < k->npasses; j++) {
+		if (!late_pass(c, j))
+			continue;
+		(*nlate_pass)++;
+		late_mark(cr, a, ts_pk_ax_x(a, k->passes[j].driven_s),
+			  ts_pk_ax_y(a, k->passes[j].position_m), k->passes[j].late_s);
+	}
 }
 
 /* The delay strip's axes under the graph @g: the same time across, the
@@ -337,6 +466,9 @@ static struct ts_pk_axes strip_axes(const struct ts_pk_axes *g, const struct tt_
 	for (size_t i = 0; i < c->chk->nsections; i++)
 		if (late(c, i))
 			most = fmax(most, c->chk->sections[i].late_s);
+	for (size_t j = 0; j < c->chk->npasses; j++)
+		if (late_pass(c, j))
+			most = fmax(most, c->chk->passes[j].late_s);
 	double top = most > 0 ? most : DELAY_EMPTY_S;
 	*dstep = ts_pk_nice_step(top, DELAY_TICKS);
 	top = (double)ts_pk_tick_first(top, *dstep) * *dstep;
@@ -346,9 +478,30 @@ static struct ts_pk_axes strip_axes(const struct ts_pk_axes *g, const struct tt_
 	return s;
 }
 
-/* The delay strip: the driven run's delay at each arrival, a bar when late
- * and a grey tick on the zero line when on time; with nothing late, says
- * so.  The times and the time axis's title under it. */
+/* A bar up to @late_s at clock time @t_s when at least LATE_SHOWN_S, else
+ * a grey tick on the zero line at @y0. */
+static void delay_bar(cairo_t *cr, const struct ts_pk_axes *s, double y0, double t_s,
+		      double late_s)
+{
+	double x = ts_pk_ax_x(s, t_s);
+	if (late_s >= LATE_SHOWN_S) {
+		double top = ts_pk_ax_y(s, late_s);
+		ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
+		cairo_rectangle(cr, x - DELAY_BAR_W_PX / 2.0, top, DELAY_BAR_W_PX, y0 - top);
+		cairo_fill(cr);
+	} else {
+		double xc = ts_pk_crisp(x);
+		ts_pk_rgb(cr, PK_RGB_STOP);
+		cairo_move_to(cr, xc, y0 - DELAY_TICK_H_PX / 2.0);
+		cairo_line_to(cr, xc, y0 + DELAY_TICK_H_PX / 2.0);
+		cairo_stroke(cr);
+	}
+}
+
+/* The delay strip: the driven run's delay at each arrival and each pass
+ * with a passing time, a bar when late and a grey tick on the zero line
+ * when on time; with nothing late, says so.  The times and the time axis's
+ * title under it. */
 static void delay_strip(cairo_t *cr, const struct ts_pk_axes *s, double tstep, double dstep,
 			const struct tt_ctx *c, size_t nlate)
 {
@@ -364,21 +517,11 @@ static void delay_strip(cairo_t *cr, const struct ts_pk_axes *s, double tstep, d
 	cairo_move_to(cr, s->x0, y0);
 	cairo_line_to(cr, s->x1, y0);
 	cairo_stroke(cr);
-	for (size_t i = 0; i < k->nsections; i++) {
-		double x = ts_pk_ax_x(s, k->driven_arrival_s[i + 1]);
-		if (late(c, i)) {
-			double top = ts_pk_ax_y(s, k->sections[i].late_s);
-			ts_pk_rgb(cr, TS_PLOT_RGB_LATE);
-			cairo_rectangle(cr, x - DELAY_BAR_W_PX / 2.0, top, DELAY_BAR_W_PX, y0 - top);
-			cairo_fill(cr);
-		} else {
-			double xc = ts_pk_crisp(x);
-			ts_pk_rgb(cr, PK_RGB_STOP);
-			cairo_move_to(cr, xc, y0 - DELAY_TICK_H_PX / 2.0);
-			cairo_line_to(cr, xc, y0 + DELAY_TICK_H_PX / 2.0);
-			cairo_stroke(cr);
-		}
-	}
+	for (size_t i = 0; i < k->nsections; i++)
+		delay_bar(cr, s, y0, k->driven_arrival_s[i + 1], k->sections[i].late_s);
+	for (size_t j = 0; j < k->npasses; j++)
+		if (timed(c, j))
+			delay_bar(cr, s, y0, k->passes[j].driven_s, k->passes[j].late_s);
 	if (!nlate) {
 		ts_pk_font(cr, PK_FONT_LABEL_PX, 0);
 		ts_pk_rgb(cr, PK_RGB_SUBTLE);
@@ -413,25 +556,34 @@ static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout 
 	schedule_line(cr, &a, c);
 	size_t ninfeasible = infeasible_lines(cr, &a, c);
 	schedule_times(cr, &a, c);
-	size_t nlate = delay_marks(cr, &a, c);
-	struct ts_pk_legend_entry le[5] = {
+	size_t nlate, nlate_pass, ntimed = 0;
+	delay_marks(cr, &a, c, &nlate, &nlate_pass);
+	for (size_t j = 0; j < c->chk->npasses; j++)
+		ntimed += (size_t)timed(c, j);
+	struct ts_pk_legend_entry le[6] = {
 		{"scheduled", TS_PLOT_RGB_SCHEDULE, SCHEDULE_LINE_PX, PK_SWATCH_DASHED},
 		{"minimum-time run", TS_PLOT_RGB_MINIMUM, PK_DATA_LINE_PX, PK_SWATCH_LINE}};
 	size_t n = 2;
 	if (c->runs[1])
 		le[n++] = (struct ts_pk_legend_entry){"eco run (driven)", TS_PLOT_RGB_ECO,
 						      PK_DATA_LINE_PX, PK_SWATCH_LINE};
+	if (ntimed)
+		le[n++] = (struct ts_pk_legend_entry){"passing time", TS_PLOT_RGB_SCHEDULE,
+						      SCHEDULE_LINE_PX, PK_SWATCH_CIRCLE};
 	if (ninfeasible)
 		le[n++] = (struct ts_pk_legend_entry){"infeasible section (s lacking)",
 						      TS_PLOT_RGB_INFEASIBLE, INFEASIBLE_LINE_PX,
 						      PK_SWATCH_DASHED};
-	if (nlate)
-		le[n++] = (struct ts_pk_legend_entry){"late arrival (s late)", TS_PLOT_RGB_LATE,
-						      LATE_MARKER_LINE_PX, PK_SWATCH_CIRCLE};
+	if (nlate || nlate_pass)
+		le[n++] = (struct ts_pk_legend_entry){
+			!nlate_pass ? "late arrival (s late)"
+			: !nlate    ? "late pass (s late)"
+				    : "late arrival or pass (s late)",
+			TS_PLOT_RGB_LATE, LATE_MARKER_LINE_PX, PK_SWATCH_CIRCLE};
 	ts_pk_legend(cr, &a, le, n, 0, 1);
 	cairo_restore(cr);
 	ts_pk_frame(cr, &a);
-	delay_strip(cr, &s, tstep, dstep, c, nlate);
+	delay_strip(cr, &s, tstep, dstep, c, nlate + nlate_pass);
 	lay->nareas = 2;
 	ts_pk_area_of(&a, &lay->area[0]);
 	ts_pk_area_of(&s, &lay->area[1]);
@@ -451,7 +603,8 @@ enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt
 		if (tt->stops[k].route_stop >= route->nstops)
 			return ts_err_set(e, TS_ERR_INPUT, "%s: the timetable is not bound to the route",
 					  path);
-	if (chk->nsections + 1 != tt->nstops || !chk->sections || !chk->driven_arrival_s)
+	if (chk->nsections + 1 != tt->nstops || !chk->sections || !chk->driven_arrival_s ||
+	    chk->npasses != route->npasses || (chk->npasses && !chk->passes))
 		return ts_err_set(e, TS_ERR_INPUT, "%s: the check is not of this timetable", path);
 	/* without eco the driven run is the minimum-time run */
 	const struct ts_sim_result *runs[2] = {chk->eco ? &chk->fastest : &chk->driven,

@@ -48,7 +48,7 @@ enum ts_plot_format ts_plot_format_of(const char *path);
 #define TS_PLOT_RGB_MINIMUM 0xd62728   /* timetable: the minimum-time run */
 #define TS_PLOT_RGB_ECO 0x2ca02c       /* timetable: the eco run */
 #define TS_PLOT_RGB_INFEASIBLE 0xff8c0a /* timetable: an infeasible section's schedule */
-#define TS_PLOT_RGB_LATE 0x8e24aa      /* timetable: late arrivals, the delay bars */
+#define TS_PLOT_RGB_LATE 0x8e24aa      /* timetable: late arrivals and passes, the delay bars */
 #define TS_PLOT_RGB_AVAILABLE 0xd62728 /* effort: the available effort */
 #define TS_PLOT_RGB_RESISTANCE 0x1f5fbf /* effort: total resistance curves */
 
@@ -139,10 +139,13 @@ enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *r
 				      struct ts_err *e);
 
 /**
- * The time-distance graph of timetable @tt (bound to @route) as checked by
- * ts_timetable_check into @chk (with record, and with eco also
- * record_fastest): distance down the side, time across; the scheduled
- * times, the minimum-time run (@chk->fastest with eco, else @chk->driven)
+ * The time-distance graph of timetable @tt (bound to @route, the route it
+ * runs: ts_timetable_route) as checked by ts_timetable_check into @chk
+ * (with record, and with eco also record_fastest): distance down the side,
+ * time across; a line for each stop served and, lighter and dotted, each
+ * of @route's passes ("NAME (pass)"), each named with its chainage; the
+ * scheduled times and the passing times (the schedule straight between
+ * them), the minimum-time run (@chk->fastest with eco, else @chk->driven)
  * and with eco the driven (eco) run @chk->driven, both leaving each stop
  * at the check's clock departures (on time, or after the stop's least
  * dwell when late).  An infeasible section (scheduled_s < eco.minimum_s)
@@ -150,11 +153,13 @@ enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *r
  * lacks ("-11.8 s"); a late arrival (late_s of at least 0.05 s, late to
  * the tenth as the text table shows it) a circle in
  * TS_PLOT_RGB_LATE where the driven run arrives with its delay ("+5.6 s
- * late"); a legend entry for each kind that occurs.  Under the graph, on
- * its time axis, the delay strip: the driven run's late_s at each arrival
- * as bars in TS_PLOT_RGB_LATE over a zero line, or with nothing late the
- * words "on time at every stop".  A check of another timetable or runs
- * not recorded are TS_ERR_INPUT.  All arguments are borrowed.
+ * late"), and the same where it passes late (@chk->passes[k].late_s); a
+ * legend entry for each kind that occurs.  Under the graph, on its time
+ * axis, the delay strip: the driven run's late_s at each arrival and each
+ * timed pass as bars in TS_PLOT_RGB_LATE over a zero line, or with nothing
+ * late the words "on time at every stop".  A check of another timetable
+ * or route (its passes not @route's) or runs not recorded are
+ * TS_ERR_INPUT.  All arguments are borrowed.
  */
 enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt,
 				 const struct ts_route *route, const struct ts_train *train,
