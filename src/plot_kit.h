@@ -17,6 +17,7 @@
 #define PK_RGB_FRAME 0x6e6e6e
 #define PK_RGB_GRID 0xe4e4e4
 #define PK_RGB_STOP 0x9a9a9a
+#define PK_RGB_PASS 0xc3c3c3   /* a stop passed: lighter than the stops served */
 #define PK_RGB_WHITE 0xffffff
 
 #define PK_FONT "DejaVu Sans"

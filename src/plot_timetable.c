@@ -42,7 +42,6 @@
 /* a stop passed: its line lighter and dotted, its name "NAME (pass)"
  * smaller and grey; labelled when clear of the station labelled above it
  * and of the served stop below it (which keeps its label) */
-#define RGB_PASS 0xc3c3c3
 static const double pass_dots[2] = {2, 3}; /* on, off in px */
 /* the schedule: dashed, a circle at each time, the minute beside it */
 #define SCHEDULE_LINE_PX 1.6
@@ -204,7 +203,7 @@ static void distance_axis(cairo_t *cr, const struct ts_pk_axes *a)
  * dotted. */
 static void station_line(cairo_t *cr, const struct ts_pk_axes *a, double y, int pass)
 {
-	ts_pk_rgb(cr, pass ? RGB_PASS : RGB_STATION);
+	ts_pk_rgb(cr, pass ? PK_RGB_PASS : RGB_STATION);
 	cairo_set_line_width(cr, PK_HAIRLINE_PX);
 	if (pass)
 		cairo_set_dash(cr, pass_dots, 2, 0);

@@ -909,8 +909,10 @@ static enum ts_status render_tt(const char *path, const void *ctx, struct ts_plo
 	return ts_plot_timetable(path, c->tt, c->rt, c->t, c->chk, lay, NULL, e);
 }
 
-/* A timetable of @file for the train of @st, checked with @eco, the
- * courses recorded unless @norecord; 0 when all went well. */
+/* A timetable of @file for the train of @st over the route it runs
+ * (ts_timetable_route: its stops served, the others between passed),
+ * checked with @eco, the courses recorded unless @norecord; 0 when all
+ * went well. */
 struct tt_case {
 	struct ts_timetable *tt;
 	struct ts_route *rt;
@@ -929,13 +931,17 @@ static int tt_case_open(struct tt_case *k, struct ts_stock *st, const char *file
 	o.eco = eco;
 	o.record = !norecord;
 	o.record_fastest = !norecord && eco;
-	if (ts_timetable_load(file, &k->tt, &e) || ts_route_load(k->tt->route, &k->rt, &e) ||
-	    ts_timetable_bind(k->tt, k->rt, &e) || ts_train_build(st, k->tt->train, &k->t, &e) ||
+	struct ts_route *whole = NULL;
+	if (ts_timetable_load(file, &k->tt, &e) || ts_route_load(k->tt->route, &whole, &e) ||
+	    ts_timetable_route(k->tt, whole, 0, &k->rt, &e) ||
+	    ts_train_build(st, k->tt->train, &k->t, &e) ||
 	    ts_sim_new(k->rt, k->t, &o.sim, &k->sim, &e) ||
 	    ts_timetable_check(k->sim, k->tt, k->rt, k->t, &o, &k->chk, &e)) {
 		CHECK(0, "%s: %s", file, e.msg);
+		ts_route_free(whole);
 		return -1;
 	}
+	ts_route_free(whole);
 	return 0;
 }
 
@@ -1108,6 +1114,124 @@ static void timetable_late_checks(struct ts_stock *st)
 	      "a check without its courses: TS_ERR_INPUT");
 	CHECK(strstr(e.msg, "has no driving course") != NULL, "no courses: message '%s'", e.msg);
 	CHECK(access(p, F_OK) != 0, "a check without its courses: no file");
+done:
+	tt_case_close(&k);
+}
+
+/* Rows of @png inside area @a with at least @min pixels of exactly @rgb. */
+static int rows_of(const char *png, unsigned rgb, const struct ts_plot_area *a, long min)
+{
+	cairo_surface_t *s = cairo_image_surface_create_from_png(png);
+	if (cairo_surface_status(s)) {
+		cairo_surface_destroy(s);
+		return -1;
+	}
+	int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+	int stride = cairo_image_surface_get_stride(s), nrows = 0;
+	const unsigned char *data = cairo_image_surface_get_data(s);
+	for (int y = (int)a->y0_px; y < (int)a->y1_px && y < h; y++) {
+		const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+		long n = 0;
+		for (int x = (int)a->x0_px; x < (int)a->x1_px && x < w; x++)
+			n += (row[x] & 0xffffffu) == rgb;
+		nrows += n >= min;
+	}
+	cairo_surface_destroy(s);
+	return nrows;
+}
+
+/* Passing Bravo (14.6 km) between Alpha and Charlie on the demo line at
+ * 08:07:30, 450 s after leaving Alpha: the DB 425 can pass it 446.4 s
+ * after leaving (the minimum-time run; the golden case
+ * timetable_pass_too_early), so the passing time is possible; Alpha to
+ * Charlie in 930 s, then Delta. */
+static const char pass_yaml[] =
+	"name: Passing Bravo\n"
+	"train: db_425\n"
+	"route: %s\n"
+	"stops:\n"
+	"  - {name: Alpha, depart: \"08:00:00\"}\n"
+	"  - {name: Bravo, pass: \"08:07:30\"}\n"
+	"  - {name: Charlie, arrive: \"08:15:30\", depart: \"08:16:30\"}\n"
+	"  - {name: Delta, arrive: \"08:24:00\"}\n";
+
+static void timetable_pass_checks(struct ts_stock *st)
+{
+	char route[4096], file[256];
+	if (!realpath("routes/demo.yaml", route)) {
+		CHECK(0, "routes/demo.yaml: %s", strerror(errno));
+		return;
+	}
+	path_in(file, sizeof file, "pass.yaml");
+	FILE *f = fopen(file, "w");
+	CHECK(f != NULL, "write %s", file);
+	if (!f)
+		return;
+	fprintf(f, pass_yaml, route);
+	fclose(f);
+	struct tt_case k;
+	/* without eco the driven run is the minimum-time run: it passes Bravo
+	 * at the earliest time, before the passing time, so on time */
+	if (tt_case_open(&k, st, file, 0, 0))
+		goto done;
+	CHECK(k.rt->npasses == 1 && k.chk.npasses == 1, "pass: %zu passes in the route, %zu checked, "
+	      "want Bravo", k.rt->npasses, k.chk.npasses);
+	if (k.chk.npasses != 1)
+		goto done;
+	const struct ts_tt_pass_check *p = &k.chk.passes[0];
+	/* 08:07:30 = 8 x 3600 + 7 x 60 + 30 = 29250 s; Bravo at 14.6 km */
+	CHECK(p->scheduled_s == 29250 && p->position_m == 14600 && p->late_s == 0,
+	      "pass: Bravo at %.1f m, scheduled %.1f s, late %.1f s", p->position_m, p->scheduled_s,
+	      p->late_s);
+	struct tt_ctx c = {k.tt, k.rt, k.t, &k.chk};
+	struct ts_plot_layout lay;
+	char png[256], svg[256];
+	render_all("pass", render_tt, &c, &lay, png, sizeof png);
+	size_check(png, &lay, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX);
+	strip_checks("pass", &lay);
+	/* the passed stop's line: dotted 2 px on, 3 off across the graph (958
+	 * px: 2/5 x 958 = 383 px), less what the runs and the schedule cross;
+	 * one row of it (the lines of the stops served are another grey) */
+	CHECK(rows_of(png, PK_RGB_PASS, &lay.area[0], 300) == 1,
+	      "pass: one dotted line for Bravo, %d rows", rows_of(png, PK_RGB_PASS, &lay.area[0], 300));
+	struct count n;
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[0], &n) == 0 && n.inside + n.outside == 0,
+	      "pass on time: no late colour");
+	path_in(svg, sizeof svg, "pass.svg");
+	CHECK(svg_has_text(svg, "Bravo (pass)", PK_FONT_NOTE_PX) == 1, "pass: its name labelled");
+	CHECK(svg_has_text(svg, "14.6 km", PK_FONT_NOTE_PX) == 1, "pass: its chainage labelled");
+	/* no other time of the timetable is 08:07:30 */
+	CHECK(svg_has_text(svg, "08:07:30", PK_FONT_NOTE_PX) == 1, "pass: its passing time labelled");
+	svg_text_checks(svg, "passing time", 1);
+	svg_text_checks(svg, "late pass (s late)", 0);
+	svg_text_checks(svg, "on time at every stop", 1);
+	/* with eco the driven run spends the section's slack (930 s scheduled,
+	 * the minimum less: 11.9 s, `trainsim timetable`) slower from the
+	 * start, and passes Bravo after 08:07:30 while arriving on time */
+	tt_case_close(&k);
+	if (tt_case_open(&k, st, file, 1, 0))
+		goto done;
+	p = &k.chk.passes[0];
+	CHECK(p->late_s >= 0.05 && k.chk.sections[0].late_s < 0.05 && k.chk.sections[1].late_s < 0.05,
+	      "eco: Bravo passed %.2f s late, Charlie and Delta on time", p->late_s);
+	c = (struct tt_ctx){k.tt, k.rt, k.t, &k.chk};
+	render_all("pass_late", render_tt, &c, &lay, png, sizeof png);
+	size_check(png, &lay, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX);
+	/* the one late bar: 10 px wide (9 whole columns), late_s of a strip
+	 * from a tenth of its top below zero to its top, at most twice late_s
+	 * (a round step up): at least 110 x 1 / (1.1 x 2) = 50 px high */
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[1], &n) == 0 && n.inside >= 9 * 50,
+	      "late pass: its delay bar, %ld px in the strip, want at least 450", n.inside);
+	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[0], &n) == 0 && n.inside >= 20,
+	      "late pass: marked in the graph, %ld px, want at least 20", n.inside);
+	path_in(svg, sizeof svg, "pass_late.svg");
+	char text[64];
+	snprintf(text, sizeof text, "+%.1f s late", p->late_s);
+	svg_text_checks(svg, text, 1);
+	svg_text_checks(svg, "late pass (s late)", 1);
+	svg_text_checks(svg, "late arrival (s late)", 0);
+	svg_text_checks(svg, "on time at every stop", 0);
+	CHECK(svg_has_text(svg, "Bravo (pass)", PK_FONT_NOTE_PX) == 1, "late pass: its name labelled");
 done:
 	tt_case_close(&k);
 }
@@ -1426,6 +1550,7 @@ int main(void)
 	advice_checks(st);
 	timetable_on_time_checks(st);
 	timetable_late_checks(st);
+	timetable_pass_checks(st);
 	effort_checks(st);
 	loadtable_checks(st);
 	path_checks(st);
