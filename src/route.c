@@ -42,6 +42,8 @@ void ts_route_free(struct ts_route *r)
 	free(r->switches);
 	free(r->stops);
 	free(r->passes);
+	free(r->signals);
+	free(r->signals_other);
 	free(r);
 }
 

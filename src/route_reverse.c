@@ -187,6 +187,9 @@ enum ts_status ts_route_serve(const struct ts_route *in, size_t first, size_t la
 	r->curves = dup_array(in->curves, in->ncurves, sizeof *in->curves, &failed);
 	r->tunnels = dup_array(in->tunnels, in->ntunnels, sizeof *in->tunnels, &failed);
 	r->switches = dup_array(in->switches, in->nswitches, sizeof *in->switches, &failed);
+	r->signals = dup_array(in->signals, in->nsignals, sizeof *in->signals, &failed);
+	r->signals_other = dup_array(in->signals_other, in->nsignals_other, sizeof *in->signals,
+				     &failed);
 	size_t n = last - first + 1;
 	r->nstops = r->npasses = 0;
 	r->stops = calloc(n, sizeof *r->stops);

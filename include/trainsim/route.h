@@ -30,6 +30,23 @@ struct ts_stop {
 	char name[64];
 };
 
+/** A main signal, facing one direction of travel, with what a blocking
+ * time needs (Pachl, UIC 406): the route's `blocking:` defaults with the
+ * signal's own overrides, resolved when the route is read. */
+struct ts_signal {
+	char name[64];
+	double at_m;          /* where it stands, in the route's positions */
+	double distant_m;     /* its distant signal this far before it in the direction
+				 of travel (0: none; the signal itself is sighted) */
+	double sighting_m;    /* the driver sees the distant signal (or the signal)
+				 from this far before it */
+	double overlap_m;     /* beyond the signal, to be cleared by the rear */
+	double setup_s;       /* route setting before the approach begins */
+	double reaction_s;    /* sight and reaction */
+	double release_s;     /* releasing the block after the rear has cleared */
+	int line, col;        /* of the signal in the route file, for messages */
+};
+
 struct ts_route {
 	char name[128];
 	char file[512];
@@ -55,6 +72,13 @@ struct ts_route {
 	 * running order, dwell 0; none (0, NULL) for a route as read */
 	size_t npasses;
 	struct ts_stop *passes;
+	/* the main signals for the direction of travel (`signals:` marked up, or
+	 * without a direction; down when reversed), in ascending position; a
+	 * block section runs from one to the next; and those of the other
+	 * direction, in this route's positions (ts_route_reverse swaps the two
+	 * and mirrors them) */
+	size_t nsignals, nsignals_other;
+	struct ts_signal *signals, *signals_other;
 };
 
 /** Read a route file; on failure *out is NULL and @e names file:line:col. */
