@@ -92,6 +92,8 @@ void ts_sim_free(struct ts_sim *s)
 	workers_release(s);
 	cv_release(s);
 	release_train_data(s);
+	if (s->own)
+		free(s->own->tp);
 	free(s->own);
 	free(s);
 }
@@ -258,6 +260,52 @@ static struct ts_sim *worker_new(const struct ts_sim *s, struct ts_err *e)
 	return w;
 }
 
+static int tpoint_cmp(const void *a, const void *b)
+{
+	const struct sim_tpoint *p = a, *q = b;
+	if (p->x != q->x)
+		return p->x < q->x ? -1 : 1;
+	if (p->kind != q->kind)
+		return p->kind - q->kind;
+	return p->index < q->index ? -1 : p->index > q->index;
+}
+
+/* The places timed as the head passes them: the route's passes and the
+ * options' timing points, in ascending position */
+static enum ts_status timed_places(struct sim_setup *su, struct ts_err *e)
+{
+	size_t n = su->route->npasses + su->o.ntiming;
+	if (!n)
+		return TS_OK;
+	for (size_t k = 0; k < su->o.ntiming; k++)
+		if (!isfinite(su->o.timing_m[k]))
+			return ts_err_set(e, TS_ERR_INPUT, "timing point %zu is not a finite "
+					  "position", k + 1);
+	if (!(su->tp = malloc(n * sizeof *su->tp)))
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	for (size_t k = 0; k < su->route->npasses; k++)
+		su->tp[k] = (struct sim_tpoint){su->route->passes[k].at_m, 0, k};
+	for (size_t k = 0; k < su->o.ntiming; k++)
+		su->tp[su->route->npasses + k] = (struct sim_tpoint){su->o.timing_m[k], 1, k};
+	qsort(su->tp, n, sizeof *su->tp, tpoint_cmp);
+	su->ntp = n;
+	return TS_OK;
+}
+
+/* The timed places of section @i, [stop i, stop i + 1): the first's index
+ * into su->tp in *@first, one past the last's returned */
+static size_t section_tpoints(const struct sim_setup *su, size_t i, size_t *first)
+{
+	double a = su->route->stops[i].at_m, b = su->route->stops[i + 1].at_m;
+	size_t k = 0;
+	while (k < su->ntp && su->tp[k].x < a)
+		k++;
+	*first = k;
+	while (k < su->ntp && su->tp[k].x < b)
+		k++;
+	return k;
+}
+
 enum ts_status ts_sim_set_train(struct ts_sim *s, const struct ts_train *train, struct ts_err *e)
 {
 	return prepare(s, train, e);
@@ -297,7 +345,7 @@ enum ts_status ts_sim_new(const struct ts_route *route, const struct ts_train *t
 	if (st)
 		goto fail;
 
-	if ((st = cv_setup(s, e)))
+	if ((st = cv_setup(s, e)) || (st = timed_places(s->own, e)))
 		goto fail;
 	if (s->own->force_brake && (st = sim_build_curves(s, e)))
 		goto fail;
@@ -314,6 +362,7 @@ void ts_sim_result_release(struct ts_sim_result *r)
 {
 	free(r->stops);
 	free(r->passes);
+	free(r->timing);
 	free(r->sections);
 	free(r->trace);
 	free(r->ceiling);
@@ -343,7 +392,9 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	ts_err_init(&out->e);
 	out->r.stops = calloc(rt->nstops, sizeof *out->r.stops);
 	out->r.passes = rt->npasses ? calloc(rt->npasses, sizeof *out->r.passes) : NULL;
-	if (!out->r.stops || (rt->npasses && !out->r.passes)) {
+	size_t nt = s->su->o.ntiming;
+	out->r.timing = nt ? calloc(nt, sizeof *out->r.timing) : NULL;
+	if (!out->r.stops || (rt->npasses && !out->r.passes) || (nt && !out->r.timing)) {
 		out->st = ts_err_set(&out->e, TS_ERR_NOMEM, "out of memory");
 		return;
 	}
@@ -353,7 +404,7 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	s->reg = TS_REG_DWELL;
 	u.y[Y_S] = rt->stops[i].at_m;
 	u.y[Y_V] = v0;
-	u.pass_end = ts_route_section_passes(rt, i, &u.pass_k) + u.pass_k;
+	u.pass_end = section_tpoints(s->su, i, &u.pass_k);
 	u.prev_x = u.y[Y_S];
 	u.prev_v = v0;
 	s->drive = d;
@@ -362,6 +413,17 @@ static void run_one(struct ts_sim *s, size_t i, const struct ts_drive *d, double
 	out->t = u.t;
 	memcpy(out->y, u.y, sizeof out->y);
 	out->failed_alloc = u.failed_alloc;
+}
+
+/* A timing point at @x as a section's run timed it, from @t0 on; NAN
+ * where it did not get */
+static struct ts_pass_result timed_or_nan(const struct ts_pass_result *p, double x, double t0)
+{
+	if (!(p->position_m == x && isfinite(p->time_s)))
+		return (struct ts_pass_result){NULL, x, NAN, NAN};
+	struct ts_pass_result q = *p;
+	q.time_s += t0;
+	return q;
 }
 
 /* A pass as a section's run timed it, its time from @t0 on; NAN for one
@@ -656,8 +718,11 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	r->sections = calloc(rt->nstops, sizeof *r->sections);
 	r->npasses = rt->npasses;
 	r->passes = rt->npasses ? calloc(rt->npasses, sizeof *r->passes) : NULL;
+	r->ntiming = s->su->o.ntiming;
+	r->timing = r->ntiming ? calloc(r->ntiming, sizeof *r->timing) : NULL;
 	struct section_run *runs = calloc(nsec, sizeof *runs);
-	if (!r->stops || !r->sections || !runs || (rt->npasses && !r->passes)) {
+	if (!r->stops || !r->sections || !runs || (rt->npasses && !r->passes) ||
+	    (r->ntiming && !r->timing)) {
 		free(runs);
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 	}
@@ -696,9 +761,16 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 		if (sr->failed_alloc)
 			g.failed_alloc = 1;
 		merge_stats(r, &sr->r, i);
-		size_t first, np = ts_route_section_passes(rt, i, &first);
-		for (size_t k = first; sr->r.passes && k < first + np; k++)
-			r->passes[k] = pass_or_nan(&sr->r.passes[k], &rt->passes[k], g.t);
+		size_t first, end = section_tpoints(s->su, i, &first);
+		for (size_t k = first; k < end; k++) {
+			const struct sim_tpoint *tp = &s->su->tp[k];
+			if (tp->kind)
+				r->timing[tp->index] = timed_or_nan(&sr->r.timing[tp->index], tp->x,
+								    g.t);
+			else
+				r->passes[tp->index] = pass_or_nan(&sr->r.passes[tp->index],
+								   &rt->passes[tp->index], g.t);
+		}
 		struct ts_section_result *sec = &r->sections[i];
 		sec->from = i;
 		sec->to = i + 1;
@@ -740,6 +812,13 @@ enum ts_status ts_sim_run_drive(struct ts_sim *s, const struct ts_drive *drives,
 	for (size_t k = 0; k < r->npasses; k++)
 		if (!r->passes[k].name) /* beyond a failed section */
 			r->passes[k] = pass_or_nan(&r->passes[k], &rt->passes[k], 0);
+	for (size_t k = 0; k < r->ntiming; k++) {
+		double x = s->su->o.timing_m[k];
+		if (x < rt->stops[0].at_m)       /* behind the start: passed at once */
+			r->timing[k] = (struct ts_pass_result){NULL, x, 0, v0};
+		else if (!(r->timing[k].position_m == x && isfinite(r->timing[k].time_s)))
+			r->timing[k] = (struct ts_pass_result){NULL, x, NAN, NAN};
+	}
 	for (size_t i = 0; i < nsec; i++)
 		ts_sim_result_release(&runs[i].r);
 	free(runs);

@@ -130,20 +130,23 @@ double sim_input_energy(const struct ts_sim *s, double wheel_J, double aux_J, do
 	return wheel_J / s->su->efficiency + aux_J - regen_J;
 }
 
-/* The passes the head crossed since the last row, each timed on the cubic
- * Hermite interpolant of position over the stretch from (t0, x0, v0) to
- * (t1, x1, v1),
+/* The timed places the head reached since the last row.  Each is an event
+ * (choose), so a row lies on it and its time is the course's own; the
+ * cubic Hermite interpolant of position over the stretch from (t0, x0, v0)
+ * to (t1, x1, v1),
  *   x(r) = h00 x0 + h10 H v0 + h01 x1 + h11 H v1,  H = t1 - t0, r in [0, 1],
- * exact for a hold (x linear) and a closed-form braking (x quadratic), and
- * of CVODE's own order over one of its steps; r by bisection on x(r) = p. */
+ * with r by bisection on x(r) = p, stands in only where a place lies inside
+ * a stretch (exact there for a hold and a closed-form braking). */
 static void note_passes(struct run *u)
 {
-	const struct ts_route *rt = u->s->su->route;
+	const struct sim_setup *su = u->s->su;
 	double x1 = u->y[Y_S], v1 = u->y[Y_V] > 0 ? u->y[Y_V] : 0;
 	double x0 = u->prev_x, v0 = u->prev_v, H = u->t - u->prev_t;
-	for (; u->pass_k < u->pass_end && rt->passes[u->pass_k].at_m <= x1; u->pass_k++) {
-		double p = rt->passes[u->pass_k].at_m, lo = 0, hi = 1, r = 1;
-		for (int it = 0; it < 60 && H > 0 && x1 > x0; it++) {
+	for (; u->pass_k < u->pass_end && su->tp[u->pass_k].x <= x1; u->pass_k++) {
+		const struct sim_tpoint *tp = &su->tp[u->pass_k];
+		double p = tp->x, lo = 0, hi = 1, r = 1;
+		int inside = H > 0 && x1 > x0 && p < x1;
+		for (int it = 0; it < 60 && inside; it++) {
 			r = (lo + hi) / 2;
 			double r2 = r * r, r3 = r2 * r;
 			double x = (2 * r3 - 3 * r2 + 1) * x0 + (r3 - 2 * r2 + r) * H * v0 +
@@ -153,13 +156,14 @@ static void note_passes(struct run *u)
 			else
 				hi = r;
 		}
-		r = H > 0 && x1 > x0 ? (lo + hi) / 2 : 1;
+		r = inside ? (lo + hi) / 2 : 1;
 		double r2 = r * r;
-		double v = H > 0 ? ((6 * r2 - 6 * r) * x0 + (3 * r2 - 4 * r + 1) * H * v0 +
-				    (-6 * r2 + 6 * r) * x1 + (3 * r2 - 2 * r) * H * v1) / H
-				 : v1;
-		struct ts_pass_result *pr = &u->r->passes[u->pass_k];
-		pr->name = rt->passes[u->pass_k].name;
+		double v = inside ? ((6 * r2 - 6 * r) * x0 + (3 * r2 - 4 * r + 1) * H * v0 +
+				     (-6 * r2 + 6 * r) * x1 + (3 * r2 - 2 * r) * H * v1) / H
+				  : v1;
+		struct ts_pass_result *pr = tp->kind ? &u->r->timing[tp->index]
+						     : &u->r->passes[tp->index];
+		pr->name = tp->kind ? NULL : su->route->passes[tp->index].name;
 		pr->position_m = p;
 		pr->time_s = u->prev_t + r * H;
 		pr->speed_mps = v > 0 ? v : 0;
@@ -167,6 +171,20 @@ static void note_passes(struct run *u)
 	u->prev_t = u->t;
 	u->prev_x = x1;
 	u->prev_v = v1;
+}
+
+/* The first timed place after @x (INFINITY: none) */
+static double next_timed(const struct sim_setup *su, double x)
+{
+	size_t lo = 0, hi = su->ntp;
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (su->tp[mid].x <= x)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return lo < su->ntp ? su->tp[lo].x : INFINITY;
 }
 
 void sim_record(struct run *u, enum ts_regime reg, double t_aux)
@@ -388,6 +406,10 @@ static enum ts_status choose(struct run *u, const char *stop, int hint, int brak
 									      : s->seg_end;
 	if (s->adv_end > x + EPS_POS_M && s->adv_end < s->next_x)
 		s->next_x = s->adv_end;
+	/* a timed place is an event: the course stops on it */
+	double tp = s->su->ntp ? next_timed(s->su, x + EPS_POS_M) : INFINITY;
+	if (tp < s->next_x)
+		s->next_x = tp;
 	double vb2 = sim_envelope(s, x);
 	if (hint == TS_REG_ACCEL) {
 		s->reg = x >= s->coast_x - EPS_POS_M ? TS_REG_COAST : TS_REG_ACCEL;

@@ -68,6 +68,15 @@ struct sim_setup {
 	double *kinks;
 	size_t nkinks;
 	double f_min_N;       /* the available effort at the minimum speed */
+	/* the places timed as the head passes them, in ascending position, each
+	 * an event of the integration: the route's passes (kind 0) and the
+	 * options' timing points (kind 1), index into either */
+	size_t ntp;
+	struct sim_tpoint {
+		double x;
+		int kind;
+		size_t index;
+	} *tp;
 };
 
 /* A simulator's state as one thread runs it: the phase, the locked line
@@ -180,9 +189,10 @@ struct run {
 	size_t trace_cap;
 	int failed_alloc;
 	int moved;            /* the train has left its start (entry at speed counts) */
-	/* the passes of the section run (route->passes[pass_k .. pass_end)),
+	/* the timed places of the section run (su->tp[pass_k .. pass_end)),
 	 * each timed where the head crosses it between the state at the last
-	 * row (prev_*) and the next */
+	 * row (prev_*) and the next: at the event that stops the integration
+	 * there */
 	size_t pass_k, pass_end;
 	double prev_t, prev_x, prev_v;
 };

@@ -42,8 +42,13 @@ struct ts_sim_opts {
 					acceleration over the starting resistance, gradient
 					and curve (< 0: the train's default,
 					ts_phys_default_start_accel_mps2; 0: the physics alone) */
+	/* head positions to time (ts_sim_result.timing), in any order, borrowed:
+	 * each is an event of the integration, so the time is the course's own
+	 * at that place; the route's passes are timed the same way */
+	const double *timing_m;
+	size_t ntiming;
 };
-#define TS_SIM_OPTS_INIT {TS_PHYS_OPTS_INIT, TS_MASS_STRIP, 1e-8, 0, 0, 0, 0, 0, 0, 0, -1}
+#define TS_SIM_OPTS_INIT {TS_PHYS_OPTS_INIT, TS_MASS_STRIP, 1e-8, 0, 0, 0, 0, 0, 0, 0, -1, NULL, 0}
 /* ts_sim_new refuses an rtol of this or more (the command line's --rtol
  * takes 1e-14 to 1e-3) */
 #define TS_SIM_RTOL_MAX 1e-2
@@ -145,6 +150,12 @@ struct ts_sim_result {
 	size_t npasses;          /* the route's passes, in order: time_s from the run's
 				    start like arrival_s */
 	struct ts_pass_result *passes;
+	/* when the head passes each of ts_sim_opts.timing_m (in its order; name
+	 * NULL): the first time it is there moving on, s from the run's start
+	 * (a place at a stop: when the train leaves it; before the first stop:
+	 * 0); NAN where the run never gets */
+	size_t ntiming;
+	struct ts_pass_result *timing;
 	struct ts_section_result *sections;
 	size_t ntrace;
 	struct ts_trace_row *trace;
@@ -254,7 +265,7 @@ enum ts_status ts_sim_run_section(struct ts_sim *s, size_t i, const struct ts_dr
 
 /** The same, and each pass of the section (ts_route_section_passes) into
  * @passes (as many; time_s from the section's departure), which may be
- * NULL. */
+ * NULL.  (The timing points of ts_sim_opts are timed only by whole runs.) */
 enum ts_status ts_sim_run_section_passing(struct ts_sim *s, size_t i, const struct ts_drive *d,
 					  struct ts_section_result *out,
 					  struct ts_pass_result *passes, struct ts_err *e);
