@@ -46,6 +46,11 @@ double ts_clock_parse(const char *s)
 	} else {
 		return -1;
 	}
+	/* %d also takes a sign and leading blanks ("08:15:+1" would read as
+	 * 08:15:01): the fields are digits alone */
+	for (int i = 0; i < n; i++)
+		if (!isdigit((unsigned char)s[i]) && s[i] != ':')
+			return -1;
 	if (s[n] == '+') {
 		if (!isdigit((unsigned char)s[n + 1]) || s[n + 2])
 			return -1;
