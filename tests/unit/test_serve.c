@@ -63,9 +63,13 @@ static int write_file(const char *name, const char *text, char *path, size_t n)
  * train accelerating from 60 to 130 km/h once its rear, 67.5 m behind,
  * has left the 60 km/h piece that ends at 1.0 km), at 14.4 km (200 m
  * before Bravo at 14.6 km, braking into it on the level) and at 30 km
- * (after Charlie at 27.9 km: at most 130 km/h from 27.0 to 32.0 km, which
- * db_425 reaches within about 36.1^2 / (2 * 1 m/s2) = 650 m of its start,
- * so it holds 130 km/h there).  The rest is
+ * (after Charlie at 27.9 km: at most 130 km/h = 36.1 m/s from 27.0 to
+ * 32.0 km; below it db_425 has at least 2350 kW / 36.1 m/s = 65 kN, less
+ * its Davis resistance at 130 km/h, 2617 + 22.21 * 130 + 0.4886 * 130^2 =
+ * 13.8 kN (rolling_stock/db_425.yaml): 51 kN over 114 t * 1.0484 =
+ * 119.5 t, 0.43 m/s2 on the level, more on the -6 permille from 28.6 km,
+ * so it is at 130 km/h within 36.1^2 / (2 * 0.43) = 1.5 km, by 29.4 km,
+ * and holds it at 30 km).  The rest is
  * routes/demo.yaml as it is, so served at its own four stops it is the
  * demo line. */
 static struct ts_route *demo_extra(char *path, size_t n)
