@@ -303,18 +303,24 @@ static struct ts_sim *sim_on(const struct ts_route *r, const struct ts_train *t,
 	return s;
 }
 
-/* Sections start and end at standstill, and a pass changes nothing in the
- * run: section k of a served run is section m of the full run, bit for bit */
+/* Sections start and end at standstill: section k of a served run is
+ * section m of the full run, bit for bit (@rel 0); a pass is an event of the
+ * run, where the work quadrature is cut in two (sim_drive.c quadrature), so
+ * with passes the energies agree to @rel and the times to 1e-9 s */
 static void same_section(const struct ts_section_result *a, const struct ts_section_result *b,
-			 const char *what)
+			 double rel, const char *what)
 {
-	CHECK(a->running_time_s == b->running_time_s && a->distance_m == b->distance_m &&
-		      a->energy_wheel_J == b->energy_wheel_J &&
-		      a->energy_braking_J == b->energy_braking_J &&
-		      a->energy_regen_J == b->energy_regen_J && a->energy_aux_J == b->energy_aux_J &&
-		      a->energy_input_J == b->energy_input_J,
+	double tt = rel > 0 ? 1e-9 : 0;
+#define SAME(x, y, tol) (fabs((x) - (y)) <= (tol) * (1 + fabs(y)))
+	CHECK(SAME(a->running_time_s, b->running_time_s, tt) && a->distance_m == b->distance_m &&
+		      SAME(a->energy_wheel_J, b->energy_wheel_J, rel) &&
+		      SAME(a->energy_braking_J, b->energy_braking_J, rel) &&
+		      SAME(a->energy_regen_J, b->energy_regen_J, rel) &&
+		      SAME(a->energy_aux_J, b->energy_aux_J, rel) &&
+		      SAME(a->energy_input_J, b->energy_input_J, rel),
 	      "%s: %.17g s %.17g J against %.17g s %.17g J", what, a->running_time_s,
 	      a->energy_input_J, b->running_time_s, b->energy_input_J);
+#undef SAME
 }
 
 static void same_sections(const struct ts_train *train)
@@ -346,11 +352,12 @@ static void same_sections(const struct ts_train *train)
 	/* Bravo-Delta's sections 0 and 1 are the full run's 1 and 2 (the
 	 * brief's "sections 2 and 3" counted from 1) */
 	for (size_t k = 0; k < 2 && rb.nsections == 2; k++)
-		same_section(&rb.sections[k], &rf.sections[k + 1], "Bravo-Delta section");
+		same_section(&rb.sections[k], &rf.sections[k + 1], 0, "Bravo-Delta section");
 	for (size_t k = 0; k < 3 && re.nsections == 3; k++)
-		same_section(&re.sections[k], &rf.sections[k], "passing P1, P2, P3");
+		same_section(&re.sections[k], &rf.sections[k], 1e-10, "passing P1, P2, P3");
 	/* whole runs alike too: same run time, sections in the same order */
-	CHECK(re.run_time_s == rf.run_time_s && re.energy_input_J == rf.energy_input_J,
+	CHECK(fabs(re.run_time_s - rf.run_time_s) <= 1e-9 * rf.run_time_s &&
+		      fabs(re.energy_input_J - rf.energy_input_J) <= 1e-10 * rf.energy_input_J,
 	      "passes change no total: %.17g s against %.17g s", re.run_time_s, rf.run_time_s);
 	/* a section run alone is the same section */
 	for (size_t k = 0; k < 2; k++) {
@@ -361,7 +368,7 @@ static void same_sections(const struct ts_train *train)
 		}
 		/* alone its auxiliaries exclude the dwell at its end; db_425 states
 		 * no auxiliary power, so they are 0 both ways */
-		same_section(&one, &rf.sections[k + 1], "Bravo-Delta section alone");
+		same_section(&one, &rf.sections[k + 1], 0, "Bravo-Delta section alone");
 	}
 out:
 	ts_sim_result_release(&re);
@@ -471,17 +478,30 @@ static void pass_times(const struct ts_train *train)
 		size_t section;
 	} px[] = {{"P1", 1500, TS_REG_ACCEL, 0}, {"P2", 14400, TS_REG_BRAKE, 0},
 		  {"P3", 30000, TS_REG_HOLD, 2}};
-	if (sx && !ts_sim_run(sx, &rx, &e) && rx.npasses == 3) {
+	/* the reference: the demo line without the extra stops, recorded; a
+	 * timed place is an event of the run that passes it (a course row lies
+	 * on it), so its time is checked against the rows of a run that has no
+	 * event there */
+	struct ts_route *demo_ref = load("routes/demo.yaml");
+	struct ts_sim *sd = sim_on(demo_ref, train, 1);
+	struct ts_sim_result rd;
+	memset(&rd, 0, sizeof rd);
+	if (sx && sd && !ts_sim_run(sx, &rx, &e) && rx.npasses == 3 && !ts_sim_run(sd, &rd, &e)) {
 		for (size_t q = 0; q < 3; q++) {
 			const struct ts_pass_result *p = &rx.passes[q];
 			CHECK(!strcmp(p->name, px[q].name) && p->position_m == px[q].at_m,
 			      "pass %zu is %s at %g m", q, px[q].name, px[q].at_m);
-			double from = rx.stops[px[q].section].departure_s;
-			if (!rows_around(&rx, px[q].at_m, from, &k)) {
+			int on_row = 0;
+			for (size_t j = 0; j < rx.ntrace; j++)
+				on_row |= fabs(rx.trace[j].s_m - px[q].at_m) < 1e-6 &&
+					  fabs(rx.trace[j].t_s - p->time_s) < 1e-9;
+			CHECK(on_row, "%s: a course row lies on it (an event)", px[q].name);
+			double from = rd.stops[px[q].section].departure_s;
+			if (!rows_around(&rd, px[q].at_m, from, &k)) {
 				CHECK(0, "%s: no course rows around it", px[q].name);
 				continue;
 			}
-			const struct ts_trace_row *a = &rx.trace[k - 1], *b = &rx.trace[k];
+			const struct ts_trace_row *a = &rd.trace[k - 1], *b = &rd.trace[k];
 			CHECK(b->regime == px[q].regime && a->v_mps > 0,
 			      "%s: the row past it is %s (want %s), speed %.3f m/s before", px[q].name,
 			      ts_regime_name(b->regime), ts_regime_name(px[q].regime), a->v_mps);
@@ -501,8 +521,8 @@ static void pass_times(const struct ts_train *train)
 				hermite_tx(a, b, px[q].at_m, &t, &v);
 			}
 			CHECK(p->time_s > a->t_s && p->time_s < b->t_s,
-			      "%s at %.9f s, between the rows' %.9f and %.9f s", px[q].name, p->time_s,
-			      a->t_s, b->t_s);
+			      "%s at %.9f s, between the reference rows' %.9f and %.9f s", px[q].name,
+			      p->time_s, a->t_s, b->t_s);
 			CHECK_NEAR(p->time_s, t, 1e-3, 0, px[q].name);
 			CHECK_NEAR(p->speed_mps, v, 1e-3, 0, px[q].name);
 			/* the speed lies between the rows' too (monotone here) */
@@ -538,9 +558,12 @@ static void pass_times(const struct ts_train *train)
 		CHECK(0, "the extra stops passed: %s (%zu passes)", e.msg, rx.npasses);
 	}
 	ts_sim_result_release(&rx);
+	ts_sim_result_release(&rd);
 	ts_sim_free(sx);
+	ts_sim_free(sd);
 	ts_route_free(ex);
 	ts_route_free(extra);
+	ts_route_free(demo_ref);
 	ts_route_free(demo);
 }
 
