@@ -24,5 +24,6 @@
 #include "trainsim/dynamics.h"
 #include "trainsim/pitch.h"
 #include "trainsim/report.h"
+#include "trainsim/blocking.h"
 
 #endif

@@ -1,0 +1,79 @@
+/* blocking.h - blocking times of block sections from a run (Pachl, UIC
+ * 406), and the least headway between two trains that follows from them:
+ * the capacity questions of a line with signals (ts_route.signals). */
+#ifndef TRAINSIM_BLOCKING_H
+#define TRAINSIM_BLOCKING_H
+
+#include <stddef.h>
+
+#include "trainsim/route.h"
+#include "trainsim/sim.h"
+
+/**
+ * The blocking time of one block section, from main signal `entry` to the
+ * next, `exit` (indices into route->signals), as one train's run uses it.
+ * Times in s from the run's first departure; positions in the run's axis.
+ */
+struct ts_block {
+	size_t entry, exit;
+	double from_m, to_m;        /* the entry and the exit signal */
+	double sight_m;             /* where the approach begins: the entry signal's distant
+				       signal (or the entry signal itself without one) less
+				       the sighting distance */
+	double clear_m;             /* where the head is when the rear has cleared the
+				       exit signal's overlap: exit + overlap + train length */
+	/* the parts: setup and sight-and-reaction of the entry signal, the
+	 * approach (head from sight_m to the entry signal), the running time
+	 * (entry to exit signal), the clearing time (exit signal to clear_m),
+	 * the exit signal's release time */
+	double setup_s, reaction_s, approach_s, running_s, clearing_s, release_s;
+	double start_s;             /* the head at sight_m less reaction and setup */
+	double end_s;               /* the head at clear_m plus release; NAN: not cleared */
+	double blocking_s;          /* end_s - start_s; NAN: not cleared */
+	int cleared;                /* 0: the run ends or fails before the rear clears it */
+};
+
+/** The blocking times of a run: caller-owned, released by
+ * ts_blocking_release (a zeroed struct is allowed). */
+struct ts_blocking {
+	size_t nblocks;
+	struct ts_block *blocks;    /* the blocks the run uses, in running order */
+};
+
+/**
+ * The head positions a run over @route must time (ts_sim_opts.timing_m) for
+ * the blocking times of a train @train_length_m long: four per block
+ * section (sight, entry, exit, clear), into @out (4 * (route->nsignals - 1)
+ * room, or NULL to count); returns how many.
+ */
+size_t ts_blocking_points(const struct ts_route *route, double train_length_m, double *out);
+
+/**
+ * The blocking time of every block section the run @res uses (those whose
+ * exit signal lies beyond its first stop and whose entry signal lies
+ * before its last): @res comes from a simulator over @route made with
+ * timing_m = the points of ts_blocking_points for @train_length_m, in that
+ * order.  A place the head never reached (the run ends in the block, or
+ * failed before it) leaves the block not cleared.  Fills @out;
+ * TS_ERR_INPUT when @res was not timed so.
+ */
+enum ts_status ts_blocking_times(const struct ts_route *route, double train_length_m,
+				 const struct ts_sim_result *res, struct ts_blocking *out,
+				 struct ts_err *e);
+void ts_blocking_release(struct ts_blocking *b);
+
+/** The least headway between a train A and a train B after it on the same
+ * blocks: the least time between their departures such that no block's
+ * blocking time of B begins before A's ends. */
+struct ts_headway {
+	double headway_s;           /* max over the blocks both clear of end_A - start_B */
+	size_t critical;            /* index into @a's blocks of the block that sets it */
+	size_t nshared;             /* the blocks both runs clear */
+};
+
+/** The headway of B (@b) behind A (@a), both timed over the same route from
+ * their own departures; TS_ERR_INPUT when they share no block both clear. */
+enum ts_status ts_headway(const struct ts_blocking *a, const struct ts_blocking *b,
+			  struct ts_headway *out, struct ts_err *e);
+
+#endif
