@@ -4,6 +4,7 @@
  * be sorted, inside the route and non-overlapping, so later stages may
  * search them by bisection. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -211,34 +212,37 @@ static void dir_of(const char *path, char *buf, size_t len)
 		buf[0] = '\0';
 }
 
-/* The direction of a limit entry: DIR_BOTH without the key, or a placed
- * error for a value that is not up, down or both. */
+/* The direction of an entry: @dflt without the key, or a placed error for
+ * a value that is not up, down or (when @both) both.  A limit may hold in
+ * both directions (DIR_BOTH by default); a signal faces one (DIR_UP). */
 enum { DIR_ANY, DIR_UP, DIR_DOWN, DIR_BOTH };
 static enum ts_status direction_of(const struct ts_ydoc *d, const struct ts_ynode *it,
-				   int *dir, struct ts_err *e)
+				   int both, int dflt, int *dir, struct ts_err *e)
 {
 	static const char *const names[] = {"up", "down", "both"};
+	const size_t nnames = both ? 3 : 2;
+	const char *const which = both ? "up, down or both" : "up or down";
 	const struct ts_ynode *dn = ts_y_get(it, "direction");
-	*dir = DIR_BOTH;
+	*dir = dflt;
 	if (!dn)
 		return TS_OK;
 	char v[32];
 	enum ts_status st = ts_y_string(d, dn, "direction", v, sizeof v, e);
 	if (st)
 		return st;
-	for (int k = 0; k < 3; k++)
+	for (size_t k = 0; k < nnames; k++)
 		if (!strcmp(v, names[k])) {
-			*dir = DIR_UP + k;
+			*dir = DIR_UP + (int)k;
 			return TS_OK;
 		}
-	const char *dym = ts_did_you_mean(v, names, 3);
+	const char *dym = ts_did_you_mean(v, names, nnames);
 	if (dym)
 		return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
-				 "direction '%s' is not up, down or both (did you mean '%s'?)", v,
-				 dym);
+				 "direction '%s' is not %s (did you mean '%s'?)", v, which, dym);
 	return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
-			 "direction '%s' is not up, down or both (up: the route's own direction "
-			 "of chainage, down: the reverse)", v);
+			 "direction '%s' is not %s (up: the route's own direction of chainage, "
+			 "down: the reverse%s)", v, which,
+			 both ? "" : "; a signal faces one direction of travel");
 }
 
 /* Whether any entry of the list @n names a direction. */
@@ -296,7 +300,7 @@ static enum ts_status read_profile(const struct ts_ydoc *d, const struct ts_ynod
 		struct ts_piece *p = &(*out)[i];
 		int idir = DIR_BOTH;
 		if ((st = ts_y_keys(d, it, what, keys, e)) ||
-		    (dir != DIR_ANY && (st = direction_of(d, it, &idir, e))))
+		    (dir != DIR_ANY && (st = direction_of(d, it, 1, DIR_BOTH, &idir, e))))
 			return st;
 		if (dir != DIR_ANY && idir != DIR_BOTH && idir != dir)
 			continue;
@@ -513,10 +517,244 @@ static enum ts_status check_pieces(const struct ts_ydoc *d, const struct ts_ynod
 			 a, b);
 }
 
+/* --- main signals and their blocking-time figures (Pachl; UIC 406) --- */
+
+/* The most a route setting, a sight-and-reaction or a release time may be:
+ * each takes seconds to a minute or two; an hour is a typing error. */
+#define MAX_BLOCK_S 3600.0
+
+/* The five figures of `blocking:` that a signal may override, in the order
+ * of block_value(). */
+static const char *const block_keys[] = {"sighting", "overlap", "setup", "reaction", "release",
+					 NULL};
+
+static double *block_value(struct ts_signal *s, int k)
+{
+	double *const v[5] = {&s->sighting_m, &s->overlap_m, &s->setup_s, &s->reaction_s,
+			      &s->release_s};
+	return v[k];
+}
+
+/* The blocking-time figures @map gives, into @s (the others left as they
+ * are): sighting and overlap lengths of 0 to 20000 km, times of 0 to 1 h. */
+static enum ts_status read_block_values(const struct ts_ydoc *d, const struct ts_ynode *map,
+					struct ts_signal *s, struct ts_err *e)
+{
+	for (int k = 0; block_keys[k]; k++) {
+		const struct ts_ynode *n = ts_y_get(map, block_keys[k]);
+		double *v = block_value(s, k);
+		enum ts_status st;
+		if (!n)
+			continue;
+		if (k < 2) {
+			if ((st = ts_y_quantity_min(d, n, block_keys[k], TS_Q_LENGTH, 0, v, e)))
+				return st;
+			if (!ts_units_in_range(*v, 0, MAX_ROUTE_M))
+				return ts_err_at(e, TS_ERR_INPUT, d->file, n->line, n->col,
+						 "%s '%s' is out of range (expected at most 20000 km)",
+						 block_keys[k], n->str);
+		} else {
+			if ((st = ts_y_quantity(d, n, block_keys[k], TS_Q_TIME, v, e)))
+				return st;
+			if (!ts_units_in_range(*v, 0, MAX_BLOCK_S))
+				return ts_err_at(e, TS_ERR_INPUT, d->file, n->line, n->col,
+						 "%s '%s' is out of range (expected 0 to 1 h)",
+						 block_keys[k], n->str);
+		}
+	}
+	return TS_OK;
+}
+
+/* A signal as read, before the signals are split by direction. */
+struct sig_in {
+	struct ts_signal s;
+	int dir;                          /* DIR_UP or DIR_DOWN */
+	size_t idx;                       /* its place in the list */
+	size_t first;                     /* the first signal of its direction with its
+					     name, when that is not itself; else SIZE_MAX */
+	const struct ts_ynode *at, *name;
+};
+
+/* Signals by direction, then name, then place in the file. */
+static int cmp_sig_name(const void *a, const void *b)
+{
+	const struct sig_in *p = *(const struct sig_in *const *)a,
+			    *q = *(const struct sig_in *const *)b;
+	if (p->dir != q->dir)
+		return p->dir < q->dir ? -1 : 1;
+	int c = strcmp(p->s.name, q->s.name);
+	if (c)
+		return c;
+	return p->idx < q->idx ? -1 : p->idx > q->idx;
+}
+
+/* Each signal of @in (n of them) whose name an earlier one of its direction
+ * has: its `first` set to that one's index.  Sorting keeps this
+ * O(n log n) for a list of any length. */
+static enum ts_status find_duplicates(struct sig_in *in, size_t n, struct ts_err *e)
+{
+	struct sig_in **by = malloc(n * sizeof *by);
+	if (!by)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	for (size_t i = 0; i < n; i++)
+		by[i] = &in[i];
+	qsort(by, n, sizeof *by, cmp_sig_name);
+	for (size_t i = 1; i < n; i++)
+		if (by[i]->dir == by[i - 1]->dir && !strcmp(by[i]->s.name, by[i - 1]->s.name))
+			by[i]->first = by[i - 1]->first != SIZE_MAX ? by[i - 1]->first
+								    : by[i - 1]->idx;
+	free(by);
+	return TS_OK;
+}
+
+/* One signal of the list: its keys, `at` and `name` (required), direction
+ * (up by default), distant signal and the blocking figures over @dflt; at
+ * and its distant signal inside the route of length @length_m. */
+static enum ts_status read_signal(const struct ts_ydoc *d, const struct ts_ynode *it,
+				  const struct ts_signal *dflt, double length_m,
+				  struct sig_in *p, struct ts_err *e)
+{
+	static const char *const keys[] = {"at",       "name",    "direction", "distant",
+					   "sighting", "overlap", "setup",     "reaction",
+					   "release",  NULL};
+	enum ts_status st;
+	p->s = *dflt;
+	p->first = SIZE_MAX;
+	if ((st = ts_y_keys(d, it, "signal", keys, e)) ||
+	    (st = ts_y_need(d, it, "signal", "at", &p->at, e)) ||
+	    (st = ts_y_quantity_min(d, p->at, "at", TS_Q_LENGTH, 0, &p->s.at_m, e)) ||
+	    (st = ts_y_need(d, it, "signal", "name", &p->name, e)) ||
+	    (st = ts_y_string(d, p->name, "name", p->s.name, sizeof p->s.name, e)) ||
+	    (st = direction_of(d, it, 0, DIR_UP, &p->dir, e)) ||
+	    (st = ts_y_opt_quantity(d, it, "distant", TS_Q_LENGTH, 0, &p->s.distant_m, e)) ||
+	    (st = read_block_values(d, it, &p->s, e)))
+		return st;
+	p->s.line = p->at->line;
+	p->s.col = p->at->col;
+	const struct ts_ynode *an = p->at, *dn = ts_y_get(it, "distant");
+	const char *dname = p->dir == DIR_DOWN ? " (direction down)" : "";
+	char a[32], b[32];
+	if (p->s.at_m > length_m * (1 + 1e-12)) {
+		fmt_km(b, sizeof b, length_m);
+		return ts_err_at(e, TS_ERR_INPUT, d->file, an->line, an->col,
+				 "signal '%s' at %s is beyond the end of the route at %s (expected "
+				 "0 to the route's length)", p->s.name, an->str, b);
+	}
+	if (ts_units_unresolved(p->s.at_m, TS_RES_LENGTH_M))
+		return ts_err_at(e, TS_ERR_INPUT, d->file, an->line, an->col,
+				 "signal '%s' at %s is less than 1 mm from 0 but not at 0 " RES_WHY,
+				 p->s.name, an->str);
+	/* the distant signal stands the braking distance before its main
+	 * signal in the direction of travel: lower chainage for an up signal,
+	 * higher for a down one */
+	if (p->dir == DIR_UP && p->s.distant_m > p->s.at_m * (1 + 1e-12)) {
+		fmt_km(a, sizeof a, p->s.at_m - p->s.distant_m);
+		fmt_km(b, sizeof b, p->s.at_m);
+		return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
+				 "the distant signal of '%s' at %s would stand at %s, before the "
+				 "start of the route (expected a distant of at most %s)", p->s.name,
+				 an->str, a, b);
+	}
+	if (p->dir == DIR_DOWN && p->s.at_m + p->s.distant_m > length_m * (1 + 1e-12)) {
+		fmt_km(a, sizeof a, p->s.at_m + p->s.distant_m);
+		fmt_km(b, sizeof b, length_m - p->s.at_m);
+		return ts_err_at(e, TS_ERR_INPUT, d->file, dn->line, dn->col,
+				 "the distant signal of '%s'%s at %s would stand at %s, beyond the "
+				 "end of the route (a down signal's distant stands at 'at' + "
+				 "distant; expected a distant of at most %s)", p->s.name, dname,
+				 an->str, a, b);
+	}
+	return TS_OK;
+}
+
+/* `blocking:` (the route's defaults, each 0 unless given) and `signals:`,
+ * split into those of the direction of travel (up) and the others, each
+ * checked to be in ascending order of position with unique names. */
+static enum ts_status read_signals(const struct ts_ydoc *d, const struct ts_ynode *root,
+				   struct ts_route *r, struct ts_err *e)
+{
+	const struct ts_ynode *bn = ts_y_get(root, "blocking"), *sn = ts_y_get(root, "signals");
+	struct ts_signal dflt;
+	memset(&dflt, 0, sizeof dflt);
+	enum ts_status st;
+	if (bn && ((st = ts_y_keys(d, bn, "blocking", block_keys, e)) ||
+		   (st = read_block_values(d, bn, &dflt, e))))
+		return st;
+	if (!sn)
+		return TS_OK;
+	if ((st = ts_y_expect(d, sn, "signals", TS_Y_SEQ, e)) || sn->n == 0)
+		return st;
+	size_t n = sn->n, nup = 0;
+	struct sig_in *in = calloc(n, sizeof *in);
+	if (!in)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	/* each signal on its own first, then how they stand to each other, in
+	 * the order of the file */
+	for (size_t i = 0; i < n && !st; i++) {
+		in[i].idx = i;
+		st = read_signal(d, sn->items[i], &dflt, r->length_m, &in[i], e);
+		nup += in[i].dir == DIR_UP;
+	}
+	if (st || (st = find_duplicates(in, n, e)))
+		goto done;
+	size_t prev[2] = {SIZE_MAX, SIZE_MAX}; /* the last up and down signal */
+	for (size_t i = 0; i < n; i++) {
+		const struct sig_in *p = &in[i];
+		const char *dname = p->dir == DIR_DOWN ? "down" : "up";
+		size_t *pv = &prev[p->dir == DIR_DOWN];
+		if (p->first != SIZE_MAX) {
+			st = ts_err_at(e, TS_ERR_INPUT, d->file, p->name->line, p->name->col,
+				       "signal name '%s' is given twice for direction %s (first at "
+				       "line %d; expected each signal of a direction to have its own "
+				       "name)", p->s.name, dname, in[p->first].name->line);
+			goto done;
+		}
+		if (*pv != SIZE_MAX) {
+			const struct sig_in *q = &in[*pv];
+			if (p->s.at_m < q->s.at_m)
+				st = ts_err_at(e, TS_ERR_INPUT, d->file, p->at->line, p->at->col,
+					       "signal '%s' at %s comes before the previous signal "
+					       "'%s' at %s of direction %s (expected the signals of a "
+					       "direction in ascending order of 'at')", p->s.name,
+					       p->at->str, q->s.name, q->at->str, dname);
+			else if (p->s.at_m == q->s.at_m)
+				st = ts_err_at(e, TS_ERR_INPUT, d->file, p->at->line, p->at->col,
+					       "signal '%s' at %s stands at the same place as signal "
+					       "'%s' of direction %s (expected one main signal per "
+					       "place and direction)", p->s.name, p->at->str, q->s.name,
+					       dname);
+			else if (too_close(p->s.at_m, q->s.at_m))
+				st = ts_err_at(e, TS_ERR_INPUT, d->file, p->at->line, p->at->col,
+					       "signal '%s' at %s is less than 1 mm after the previous "
+					       "signal '%s' of direction %s " RES_WHY, p->s.name,
+					       p->at->str, q->s.name, dname);
+			if (st)
+				goto done;
+		}
+		*pv = i;
+	}
+	if (nup && !(r->signals = calloc(nup, sizeof *r->signals)))
+		st = ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	else if (n > nup && !(r->signals_other = calloc(n - nup, sizeof *r->signals_other)))
+		st = ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	if (st)
+		goto done;
+	for (size_t i = 0; i < n; i++) {
+		if (in[i].dir == DIR_UP)
+			r->signals[r->nsignals++] = in[i].s;
+		else
+			r->signals_other[r->nsignals_other++] = in[i].s;
+	}
+done:
+	free(in);
+	return st;
+}
+
 static enum ts_status read_route(const struct ts_ydoc *d, struct ts_route *r, struct ts_err *e)
 {
 	static const char *const keys[] = {"name", "source", "length", "gradients", "curves",
-					   "speed_limits", "stops", "tunnels", "switches", NULL};
+					   "speed_limits", "stops", "tunnels", "switches",
+					   "signals", "blocking", NULL};
 	const struct ts_ynode *root = d->root, *n;
 	if (!root)
 		return ts_err_at(e, TS_ERR_INPUT, d->file, 1, 1,
@@ -597,7 +835,7 @@ static enum ts_status read_route(const struct ts_ydoc *d, struct ts_route *r, st
 	if (r->nswitches && (st = check_inside(d, wn, "switches", r->switches[0].from_m,
 					       r->switches[r->nswitches - 1].to_m, r->length_m, e)))
 		return st;
-	return TS_OK;
+	return read_signals(d, root, r, e);
 }
 
 enum ts_status ts_route_read_doc(const struct ts_ydoc *d, struct ts_route **out,

@@ -1,7 +1,7 @@
 /* route_reverse.c - a route as a train runs it: the other way, in its own
- * mirrored chainage x' = L - x (profiles flip piece by piece, spans and
- * stops mirror and reverse their order, gradients change sign), or over
- * part of it, serving some of its stops and passing the others; and a
+ * mirrored chainage x' = L - x (profiles flip piece by piece, spans, stops
+ * and signals mirror and reverse their order, gradients change sign), or
+ * over part of it, serving some of its stops and passing the others; and a
  * run's positions back in the route file's chainage. */
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +53,26 @@ static enum ts_status mirror_spans(const struct ts_span *in, size_t n, double le
 	return TS_OK;
 }
 
+/* Signals mirrored to L - at, in reverse order so they stay ascending; the
+ * distant signal, sighting point and overlap are distances in the
+ * direction of travel, which turns with the chainage, so they are kept. */
+static enum ts_status mirror_signals(const struct ts_signal *in, size_t n, double length_m,
+				     struct ts_signal **out, struct ts_err *e)
+{
+	*out = NULL;
+	if (!n)
+		return TS_OK;
+	struct ts_signal *p = calloc(n, sizeof *p);
+	if (!p)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	for (size_t j = 0; j < n; j++) {
+		p[j] = in[n - 1 - j];
+		p[j].at_m = length_m - p[j].at_m;
+	}
+	*out = p;
+	return TS_OK;
+}
+
 enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out,
 				struct ts_err *e)
 {
@@ -81,8 +101,13 @@ enum ts_status ts_route_reverse(const struct ts_route *in, struct ts_route **out
 	     (st = mirror_pieces(in->limits, in->nlimits, L, 1, &r->limits_other, e))) ||
 	    (st = mirror_spans(in->curves, in->ncurves, L, &r->curves, e)) ||
 	    (st = mirror_spans(in->tunnels, in->ntunnels, L, &r->tunnels, e)) ||
-	    (st = mirror_spans(in->switches, in->nswitches, L, &r->switches, e)))
+	    (st = mirror_spans(in->switches, in->nswitches, L, &r->switches, e)) ||
+	    /* the signals facing the other way are those the reversed run meets */
+	    (st = mirror_signals(in->signals_other, in->nsignals_other, L, &r->signals, e)) ||
+	    (st = mirror_signals(in->signals, in->nsignals, L, &r->signals_other, e)))
 		goto fail;
+	r->nsignals = in->nsignals_other;
+	r->nsignals_other = in->nsignals;
 	r->ngradients = in->ngradients;
 	r->nlimits = nlim;
 	r->nlimits_other = in->limits_other ? in->nlimits : 0;

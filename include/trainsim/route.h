@@ -90,7 +90,10 @@ void ts_route_free(struct ts_route *r);
  * gradient piece [a, b) becomes [L - b, L - a) with the opposite sign,
  * curves, tunnels and switches mirror with their values, the limits become
  * the other direction's (limits_other, or the same limits) mirrored, the
- * stops run backwards with their dwells, and `reversed` flips (reversing
+ * stops run backwards with their dwells, the signals become signals_other
+ * and signals_other the signals, each mirrored (at -> L - at, ascending
+ * again; distant, sighting and overlap kept: they are distances in the
+ * direction of travel), and `reversed` flips (reversing
  * twice gives the file's route).  name and file are kept.  *out is the
  * caller's (ts_route_free); on failure it is NULL and @e says why
  * (TS_ERR_NOMEM, or TS_ERR_INPUT for a route that cannot be mirrored).
