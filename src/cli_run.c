@@ -88,6 +88,15 @@ static const char usage_outputs[] =
 	"                        without advice at full effort; every section's time and\n"
 	"                        energy as for the minimum-time run, and the advice with\n"
 	"                        them; with --plot a strip under the speed shows it\n"
+	"  --blocking            the blocking time of every block section of the route's\n"
+	"                        signals the run uses (Pachl, UIC 406: from setup and\n"
+	"                        sight-and-reaction before the head passes the sighting\n"
+	"                        point of the entry signal's distant signal, until the\n"
+	"                        rear has cleared the exit signal's overlap, plus release;\n"
+	"                        the route's `blocking:` values), each part, in the text\n"
+	"                        and in the JSON as \"blocking\"\n"
+	"  --blocking-csv FILE   with --blocking, the blocking times as CSV (blocking.csv\n"
+	"                        in the set of --out)\n"
 	"  --json                the summary as one JSON object on stdout\n"
 	"  --csv FILE            the driving course, one row per integrator point and event\n"
 	"  --out DIR             write summary.json, course.csv and the pictures with\n"
@@ -101,14 +110,16 @@ static const char usage_outputs[] =
 
 enum { OPT_ROUTE = OPT_CMD_BASE, OPT_MASS_MODEL, OPT_RTOL, OPT_CSV, OPT_OUT, OPT_MIN_SPEED,
        OPT_PLOT, OPT_DYNAMICS, OPT_WAVELENGTH, OPT_LOAD_TRANSFER, OPT_VEHICLE,
-       OPT_MIN_START_ACCEL, OPT_ADVICE };
+       OPT_MIN_START_ACCEL, OPT_ADVICE, OPT_BLOCKING, OPT_BLOCKING_CSV };
 
 #define MAX_STRETCHES 512
 
 struct args {
 	struct cli_common c;
 	struct ts_sim_opts so;
-	const char *route, *csv, *outdir, *vehicle, *advice;
+	const char *route, *csv, *outdir, *vehicle, *advice, *blocking_csv;
+	int blocking;            /* --blocking: the blocking times of the route's blocks */
+	double *timing;          /* the places they need timed (ts_blocking_points) */
 	const char *plots[CLI_MAX_PLOTS];
 	int nplots, dynamics;
 	size_t nwl;
@@ -151,6 +162,8 @@ static int parse(int argc, char **argv, struct args *a)
 		{"load-transfer", no_argument, NULL, OPT_LOAD_TRANSFER},
 		{"vehicle", required_argument, NULL, OPT_VEHICLE},
 		{"advice", required_argument, NULL, OPT_ADVICE},
+		{"blocking", no_argument, NULL, OPT_BLOCKING},
+		{"blocking-csv", required_argument, NULL, OPT_BLOCKING_CSV},
 		{NULL, 0, NULL, 0}};
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -200,6 +213,12 @@ static int parse(int argc, char **argv, struct args *a)
 		case OPT_ADVICE:
 			a->advice = optarg;
 			break;
+		case OPT_BLOCKING:
+			a->blocking = 1;
+			break;
+		case OPT_BLOCKING_CSV:
+			a->blocking_csv = optarg;
+			break;
 		case OPT_WAVELENGTH:
 			if (a->nwl == 8)
 				return cli_usage("run", "at most 8 --wavelength values");
@@ -232,6 +251,8 @@ static int parse(int argc, char **argv, struct args *a)
 		return cli_usage("run", "--vehicle needs --dynamics");
 	if (a->nwl && !a->dynamics)
 		return cli_usage("run", "--wavelength needs --dynamics");
+	if (a->blocking_csv && !a->blocking)
+		return cli_usage("run", "--blocking-csv needs --blocking");
 	a->so.phys = a->c.phys;
 	a->so.phys.load_transfer = load_transfer;
 	a->so.record = a->csv || a->outdir || a->nplots || a->dynamics;
@@ -336,9 +357,10 @@ static int flat_advice(const struct ts_advice_plan *adv, const struct ts_route *
 /* The files of a run: summary.json and course.csv in the set of --out,
  * --csv, and the pictures */
 static int write_files(struct args *a, struct ts_outdir **od, const struct ts_buf *sum,
-		       const struct ts_buf *course, const struct ts_route *rt,
-		       const struct ts_train *t, const struct ts_sim_result *res,
-		       const struct dyn_report *d, const struct ts_advice_plan *adv)
+		       const struct ts_buf *course, const struct ts_buf *blocking,
+		       const struct ts_route *rt, const struct ts_train *t,
+		       const struct ts_sim_result *res, const struct dyn_report *d,
+		       const struct ts_advice_plan *adv)
 {
 	struct profile p;
 	p.rt = rt;
@@ -359,14 +381,39 @@ static int write_files(struct args *a, struct ts_outdir **od, const struct ts_bu
 	if (*od) {
 		outs[n++] = (struct cli_output){"summary.json", 1, sum};
 		outs[n++] = (struct cli_output){"course.csv", 1, course};
+		if (a->blocking)
+			outs[n++] = (struct cli_output){"blocking.csv", 1, blocking};
 	}
 	if (a->csv)
 		outs[n++] = (struct cli_output){a->csv, 0, course};
+	if (a->blocking_csv)
+		outs[n++] = (struct cli_output){a->blocking_csv, 0, blocking};
 	cli_add_plot_outputs(outs, &n, a->outdir, a->plots, a->nplots);
 	int rc = cli_write_outputs(od, outs, n, draw_profile, &p);
 	free(p.advice);
 	p.advice = NULL;
 	return rc;
+}
+
+/* --blocking: the places the run must time for the blocking times of the
+ * route's blocks, into the simulator's options; a route without two
+ * signals in the direction of travel has no block section */
+static enum ts_status blocking_points(struct args *a, const struct ts_route *rt,
+				      const struct ts_train *t, struct ts_err *e)
+{
+	if (rt->nsignals < 2)
+		return ts_err_set(e, TS_ERR_INPUT, "--blocking: route '%s' (%s) has %zu signal%s %s, "
+				  "so no block section (expected `signals:` in the route file, two "
+				  "or more facing the direction of travel; docs/FORMATS.md)",
+				  rt->name, rt->file, rt->nsignals, rt->nsignals == 1 ? "" : "s",
+				  rt->reversed ? "facing down (--reverse)" : "facing up");
+	size_t n = ts_blocking_points(rt, t->length_m, NULL);
+	if (!(a->timing = malloc(n * sizeof *a->timing)))
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	ts_blocking_points(rt, t->length_m, a->timing);
+	a->so.timing_m = a->timing;
+	a->so.ntiming = n;
+	return TS_OK;
 }
 
 int cmd_run(int argc, char **argv)
@@ -384,7 +431,10 @@ int cmd_run(int argc, char **argv)
 	struct ts_advice_plan *adv = NULL;
 	struct ts_sim_result res;
 	memset(&res, 0, sizeof res);
-	struct ts_buf sum = TS_BUF_INIT, course = TS_BUF_INIT, text = TS_BUF_INIT;
+	struct ts_buf sum = TS_BUF_INIT, course = TS_BUF_INIT, text = TS_BUF_INIT,
+		      bcsv = TS_BUF_INIT;
+	struct ts_blocking blk;
+	memset(&blk, 0, sizeof blk);
 	struct ts_outdir *od = NULL;
 	static struct dyn_report dyn;
 	memset(&dyn, 0, sizeof dyn);
@@ -395,8 +445,10 @@ int cmd_run(int argc, char **argv)
 	    (a.dynamics && pick_vehicle(&a, t, &dyn, &e)) ||
 	    /* --out waits here for another run writing DIR, and stages the set */
 	    (a.outdir && ts_outdir_begin(a.outdir, cli_tmps(), &od, &e)) ||
+	    (a.blocking && blocking_points(&a, rt, t, &e)) ||
 	    ts_sim_new(rt, t, &a.so, &sim, &e) ||
 	    (adv ? ts_sim_run_drive(sim, adv->drives, &res, &e) : ts_sim_run(sim, &res, &e)) ||
+	    (a.blocking && ts_blocking_times(rt, t->length_m, &res, &blk, &e)) ||
 	    (a.dynamics && dynamics(&a, t, &res, &dyn, &e))) {
 		if (!e.status)
 			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
@@ -404,14 +456,17 @@ int cmd_run(int argc, char **argv)
 		goto done;
 	}
 	const struct ts_run_dynamics *view = a.dynamics ? &dyn.view : NULL;
-	ts_report_run_json(&sum, rt, t, &a.so, &res, view, adv);
+	const struct ts_blocking *bview = a.blocking ? &blk : NULL;
+	ts_report_run_json(&sum, rt, t, &a.so, &res, view, adv, bview);
 	if (a.so.record)
 		ts_report_course_csv(&course, rt, &res);
-	rc = write_files(&a, &od, &sum, &course, rt, t, &res, &dyn, adv);
+	if (a.blocking)
+		ts_report_blocking_csv(&bcsv, rt, &blk);
+	rc = write_files(&a, &od, &sum, &course, &bcsv, rt, t, &res, &dyn, adv);
 	if (!rc && a.c.json) {
 		rc = cli_stdout(&sum);
 	} else if (!rc) {
-		ts_report_run_text(&text, rt, t, &a.so, &res, view, adv);
+		ts_report_run_text(&text, rt, t, &a.so, &res, view, adv, bview);
 		rc = cli_stdout(&text);
 	}
 done:
@@ -421,6 +476,10 @@ done:
 	ts_buf_release(&sum);
 	ts_buf_release(&course);
 	ts_buf_release(&text);
+	ts_buf_release(&bcsv);
+	ts_blocking_release(&blk);
+	free(a.timing);
+	a.timing = NULL;
 	ts_sim_result_release(&res);
 	ts_sim_free(sim);
 	ts_train_free(t);

@@ -3,6 +3,7 @@
  * driver advice (advice.csv), a timetable's sections (sections.csv) and
  * the load and gradient tables.  Every column's unit is in its name. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "trainsim/report.h"
@@ -153,5 +154,36 @@ void ts_report_effort_csv(struct ts_buf *b, const struct ts_train *t, const stru
 			csv_kn(b, f.resistance_N);
 		}
 		ts_buf_printf(b, "\n");
+	}
+}
+
+void ts_report_blocking_csv(struct ts_buf *b, const struct ts_route *rt,
+			    const struct ts_blocking *blk)
+{
+	ts_buf_printf(b, "block,entry,exit,from_m,to_m,from_chainage_m,to_chainage_m,start_s,end_s,"
+			 "blocking_s,setup_s,reaction_s,approach_s,running_s,clearing_s,release_s,"
+			 "cleared\n");
+	for (size_t k = 0; k < blk->nblocks; k++) {
+		const struct ts_block *x = &blk->blocks[k];
+		const char *a = rt->signals[x->entry].name, *z = rt->signals[x->exit].name;
+		char name[160];
+		snprintf(name, sizeof name, "%s-%s", a, z);
+		csv_field(b, name);
+		ts_buf_printf(b, ",");
+		csv_field(b, a);
+		ts_buf_printf(b, ",");
+		csv_field(b, z);
+		ts_buf_printf(b, ",%.4f,%.4f,%.4f,%.4f,%.4f,", x->from_m, x->to_m,
+			      ts_route_chainage(rt, x->from_m), ts_route_chainage(rt, x->to_m),
+			      x->start_s);
+		if (x->cleared)
+			ts_buf_printf(b, "%.4f,%.4f,", x->end_s, x->blocking_s);
+		else
+			ts_buf_printf(b, ",,");
+		ts_buf_printf(b, "%.4f,%.4f,%.4f,%.4f,", x->setup_s, x->reaction_s, x->approach_s,
+			      x->running_s);
+		if (x->cleared)
+			ts_buf_printf(b, "%.4f", x->clearing_s);
+		ts_buf_printf(b, ",%.4f,%s\n", x->release_s, x->cleared ? "true" : "false");
 	}
 }

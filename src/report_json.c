@@ -240,9 +240,44 @@ void ts_report_direction(struct ts_json *j, const struct ts_route *rt)
 	ts_json_num(j, "route_length_m", rt->length_m);
 }
 
+/* the blocking times: one object per block section the run uses */
+static void json_blocking(struct ts_json *j, const struct ts_route *rt, const struct ts_blocking *blk)
+{
+	ts_json_open(j, "blocking", '[');
+	for (size_t k = 0; k < blk->nblocks; k++) {
+		const struct ts_block *x = &blk->blocks[k];
+		char name[160];
+		snprintf(name, sizeof name, "%s-%s", rt->signals[x->entry].name,
+			 rt->signals[x->exit].name);
+		ts_json_open(j, NULL, '{');
+		ts_json_str(j, "block", name);
+		ts_json_str(j, "entry", rt->signals[x->entry].name);
+		ts_json_str(j, "exit", rt->signals[x->exit].name);
+		ts_json_num(j, "from_m", x->from_m);
+		ts_json_num(j, "to_m", x->to_m);
+		ts_json_num(j, "from_chainage_m", ts_route_chainage(rt, x->from_m));
+		ts_json_num(j, "to_chainage_m", ts_route_chainage(rt, x->to_m));
+		ts_json_num(j, "sight_m", x->sight_m);
+		ts_json_num(j, "clear_m", x->clear_m);
+		ts_json_num(j, "start_s", x->start_s);
+		ts_json_num(j, "end_s", x->end_s);
+		ts_json_num(j, "blocking_s", x->blocking_s);
+		ts_json_num(j, "setup_s", x->setup_s);
+		ts_json_num(j, "reaction_s", x->reaction_s);
+		ts_json_num(j, "approach_s", x->approach_s);
+		ts_json_num(j, "running_s", x->running_s);
+		ts_json_num(j, "clearing_s", x->cleared ? x->clearing_s : NAN);
+		ts_json_num(j, "release_s", x->release_s);
+		ts_json_bool(j, "cleared", x->cleared);
+		ts_json_close(j, '}');
+	}
+	ts_json_close(j, ']');
+}
+
 void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
 			const struct ts_sim_opts *o, const struct ts_sim_result *r,
-			const struct ts_run_dynamics *d, const struct ts_advice_plan *adv)
+			const struct ts_run_dynamics *d, const struct ts_advice_plan *adv,
+			const struct ts_blocking *blk)
 {
 	struct ts_json j;
 	ts_json_init(&j, b);
@@ -287,6 +322,8 @@ void ts_report_run_json(struct ts_buf *b, const struct ts_route *rt, const struc
 		json_load_transfer(&j, t, &o->phys);
 	if (d)
 		json_dynamics(&j, d);
+	if (blk)
+		json_blocking(&j, rt, blk);
 	ts_json_close(&j, '}');
 }
 

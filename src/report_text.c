@@ -182,9 +182,39 @@ static void text_stops(struct ts_buf *b, const struct ts_route *rt, const struct
 	}
 }
 
+/* the blocking time of each block section the run uses, with its parts;
+ * a block the run does not clear shows its start only */
+static void text_blocking(struct ts_buf *b, const struct ts_route *rt, const struct ts_blocking *blk)
+{
+	ts_buf_printf(b, "\nblocking times (s from the first departure; parts: setup + reaction + "
+			 "approach + running + clearing + release)\n");
+	ts_buf_printf(b, "%-21s %9s %9s %9s %9s %9s  %s\n", "block", "from km", "to km", "start",
+		      "end", "blocking", "parts");
+	for (size_t k = 0; k < blk->nblocks; k++) {
+		const struct ts_block *x = &blk->blocks[k];
+		char name[64];
+		snprintf(name, sizeof name, "%.10s-%.10s", rt->signals[x->entry].name,
+			 rt->signals[x->exit].name);
+		ts_buf_printf(b, "%-21s %9.3f %9.3f %9.1f", name,
+			      ts_route_chainage(rt, x->from_m) / 1000,
+			      ts_route_chainage(rt, x->to_m) / 1000, x->start_s);
+		if (x->cleared)
+			ts_buf_printf(b, " %9.1f %9.1f  %.0f + %.0f + %.1f + %.1f + %.1f + %.0f\n",
+				      x->end_s, x->blocking_s, x->setup_s, x->reaction_s, x->approach_s,
+				      x->running_s, x->clearing_s, x->release_s);
+		else
+			ts_buf_printf(b, " %9s %9s  not cleared: the run ends before the rear clears "
+				      "its exit\n", "-", "-");
+	}
+	if (!blk->nblocks)
+		ts_buf_printf(b, "(no block section: the route has %zu signal%s in this direction)\n",
+			      rt->nsignals, rt->nsignals == 1 ? "" : "s");
+}
+
 void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *t,
 			const struct ts_sim_opts *o, const struct ts_sim_result *r,
-			const struct ts_run_dynamics *dyn, const struct ts_advice_plan *adv)
+			const struct ts_run_dynamics *dyn, const struct ts_advice_plan *adv,
+			const struct ts_blocking *blk)
 {
 	char a[32];
 	hms(a, sizeof a, r->run_time_s);
@@ -229,6 +259,8 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 		text_load_transfer(b, t, &o->phys);
 	if (adv)
 		text_advice(b, rt, adv->drives, adv->nsections);
+	if (blk)
+		text_blocking(b, rt, blk);
 }
 
 /* ---- a timetable ---- */

@@ -11,6 +11,7 @@
 #include "trainsim/output.h"
 #include "trainsim/pitch.h"
 #include "trainsim/sim.h"
+#include "trainsim/blocking.h"
 #include "trainsim/stock.h"
 #include "trainsim/timetable.h"
 
@@ -60,21 +61,28 @@ struct ts_run_dynamics {
  * "load_transfer", a min_speed_mps > 0 the minimum-speed keys), with the
  * "dynamics" object of @dyn (NULL: none); a run driven by the advice @adv
  * (NULL: none) names its "advice_file" and gives each section its
- * "advice" (as the timetable's).  Keys and units: docs/FORMATS.md.
+ * "advice" (as the timetable's); with @blk (NULL: none) the "blocking"
+ * times of its block sections.  Keys and units: docs/FORMATS.md.
  */
 void ts_report_run_json(struct ts_buf *b, const struct ts_route *route,
 			const struct ts_train *train, const struct ts_sim_opts *opts,
 			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn,
-			const struct ts_advice_plan *adv);
+			const struct ts_advice_plan *adv, const struct ts_blocking *blk);
 
 /** The text summary of `trainsim run` for the same run: totals, warnings,
  * the stops with their sections, then with @dyn the resonance stretches
  * and the pitch, with load transfer the adhesion limits at the start, and
- * with @adv the advice file and the table of its stretches. */
+ * with @adv the advice file and the table of its stretches, with @blk the
+ * table of blocking times. */
 void ts_report_run_text(struct ts_buf *b, const struct ts_route *route,
 			const struct ts_train *train, const struct ts_sim_opts *opts,
 			const struct ts_sim_result *r, const struct ts_run_dynamics *dyn,
-			const struct ts_advice_plan *adv);
+			const struct ts_advice_plan *adv, const struct ts_blocking *blk);
+
+/** The blocking times of @blk over @route as CSV: block, entry, exit,
+ * from_m, to_m, start_s, end_s, blocking_s and the parts (s), cleared. */
+void ts_report_blocking_csv(struct ts_buf *b, const struct ts_route *route,
+			    const struct ts_blocking *blk);
 
 /* ---- a timetable (`trainsim timetable`) ---- */
 

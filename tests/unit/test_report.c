@@ -76,7 +76,7 @@ static void test_run_json(const struct ts_train *t)
 	hand_run(&rt, stops, &r, sr, &sec);
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	/* escaping: \" and \\ as such, a control character as \u00XX */
 	CHECK_HOLDS(&b, "\"route\": \"line \\\"A\\\\B\\\"\\u000a2\",");
 	CHECK_HOLDS(&b, "\"train\": \"el18\",");
@@ -111,7 +111,7 @@ static void test_run_json(const struct ts_train *t)
 	/* the minimum-speed rule adds its keys: 25 m/s = 90 km/h */
 	so.min_speed_mps = 25;
 	r.min_speed_in_force_m = 500;
-	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	CHECK_HOLDS(&b, "\"min_speed_kmh\": 90,");
 	CHECK_HOLDS(&b, "\"min_speed_in_force_km\": 0.5,");
 	ts_buf_release(&b);
@@ -119,7 +119,7 @@ static void test_run_json(const struct ts_train *t)
 	/* --dynamics without a suspended vehicle: modes and stretches, no pitch */
 	struct ts_stretch x = {"sleeper passing 0.60 m x1", "ballast resonance", 100, 300, 12.5};
 	struct ts_run_dynamics dyn = {NULL, NULL, NULL, 0, NULL, 1, &x};
-	ts_report_run_json(&b, &rt, t, &so, &r, &dyn, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, &dyn, NULL, NULL);
 	CHECK_HOLDS(&b, "\"dynamics\": {\n    \"modes\": [],");
 	CHECK_HOLDS(&b, "\"target\": \"ballast resonance\",\n        \"from_m\": 100,");
 	CHECK_HOLDS(&b, "\"duration_s\": 12.5");
@@ -137,7 +137,7 @@ static void test_run_text(const struct ts_train *t)
 	hand_run(&rt, stops, &r, sr, &sec);
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	/* 130 s = 0:02:10 */
 	CHECK_HOLDS(&b, "run time       0:02:10 (130.0 s), moving 100.0 s\n");
 	CHECK_HOLDS(&b, "distance       1.000 km\n");
@@ -172,13 +172,13 @@ static void test_run_reverse(const struct ts_train *t)
 	stops[0].at_m = sr[0].position_m = 200;
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_buf b = TS_BUF_INIT;
-	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	CHECK_HOLDS(&b, "\ndirection      reverse (chainage km: the route file's; other positions: "
 			"1.500 km - chainage)\ntrain ");
 	CHECK_HOLDS(&b, "\nA                          1.300      0.000               0:00:00\n"
 			"B                          0.500      0.800    0:02:10 ");
 	ts_buf_release(&b);
-	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_json(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	CHECK_HOLDS(&b, "\"direction\": \"reverse\",\n  \"route_length_m\": 1500,");
 	CHECK_HOLDS(&b, "\"name\": \"A\",\n      \"position_m\": 200,\n      \"chainage_m\": 1300,\n"
 			"      \"distance_m\": 0,");
@@ -188,7 +188,7 @@ static void test_run_reverse(const struct ts_train *t)
 	/* the same the route's own way: chainage = x, the distance run still
 	 * from the first stop, which the header names (0.200 km) */
 	rt.reversed = 0;
-	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL);
+	ts_report_run_text(&b, &rt, t, &so, &r, NULL, NULL, NULL);
 	CHECK_HOLDS(&b, "\ndirection      forward (run km: from the first stop, at chainage 0.200 "
 			"km)\ntrain ");
 	CHECK_HOLDS(&b, "\nA                          0.200      0.000               0:00:00\n"

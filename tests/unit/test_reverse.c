@@ -112,8 +112,8 @@ static void same_outputs(const struct ts_route *a, const struct ts_route *b,
 	static char *va[MAXL], *vb[MAXL];
 	struct ts_buf xa = TS_BUF_INIT, xb = TS_BUF_INIT;
 	/* the text */
-	ts_report_run_text(&xa, a, t, o, ra, NULL, NULL);
-	ts_report_run_text(&xb, b, t, o, rb, NULL, NULL);
+	ts_report_run_text(&xa, a, t, o, ra, NULL, NULL, NULL);
+	ts_report_run_text(&xb, b, t, o, rb, NULL, NULL, NULL);
 	size_t na = split_lines(xa.data, va, MAXL), nb = split_lines(xb.data, vb, MAXL);
 	CHECK(na == nb + 1 && na > 1 && !strncmp(va[1], "direction      reverse (", 24),
 	      "%s: text of %zu lines, the copy's %zu, line 2 '%s'", spec, na, nb, na > 1 ? va[1] : "");
@@ -144,8 +144,8 @@ static void same_outputs(const struct ts_route *a, const struct ts_route *b,
 	ts_buf_release(&xa);
 	ts_buf_release(&xb);
 	/* the JSON */
-	ts_report_run_json(&xa, a, t, o, ra, NULL, NULL);
-	ts_report_run_json(&xb, b, t, o, rb, NULL, NULL);
+	ts_report_run_json(&xa, a, t, o, ra, NULL, NULL, NULL);
+	ts_report_run_json(&xb, b, t, o, rb, NULL, NULL, NULL);
 	na = split_lines(xa.data, va, MAXL);
 	nb = split_lines(xb.data, vb, MAXL);
 	CHECK(na == nb, "%s: JSON of %zu lines, the copy's %zu", spec, na, nb);
@@ -317,7 +317,7 @@ static void chainage(void)
 		CHECK(ts_route_chainage(part, 27400) == 14600 &&
 		      ts_route_distance_run(part, 27400) == 13300, "Bravo at c = 14.6 km, 13.3 km run");
 		struct ts_buf b = TS_BUF_INIT;
-		ts_report_run_text(&b, part, train, &o, &res, NULL, NULL);
+		ts_report_run_text(&b, part, train, &o, &res, NULL, NULL, NULL);
 		CHECK(strstr(b.data, "\ndirection      reverse (chainage km: the route file's; other "
 				     "positions: 42.000 km - chainage)\n") != NULL,
 		      "the direction line in:\n%s", b.data);
@@ -326,7 +326,7 @@ static void chainage(void)
 		      strstr(b.data, "\nAlpha                      0.000     27.900 "),
 		      "the stop table's chainage and run km in:\n%s", b.data);
 		ts_buf_release(&b);
-		ts_report_run_json(&b, part, train, &o, &res, NULL, NULL);
+		ts_report_run_json(&b, part, train, &o, &res, NULL, NULL, NULL);
 		CHECK(strstr(b.data, "\"position_m\": 14100,\n      \"chainage_m\": 27900,\n"
 				     "      \"distance_m\": 0,") &&
 		      strstr(b.data, "\"position_m\": 27400,\n      \"chainage_m\": 14600,\n"
