@@ -63,13 +63,15 @@ enum ts_status ts_blocking_times(const struct ts_route *route, double train_leng
 		return ts_err_set(e, TS_ERR_INPUT, "the run was timed at %zu places, not at the %zu "
 				  "of the blocking times of route '%s' (expected a simulator made "
 				  "with ts_blocking_points)", res->ntiming, np, route->name);
-	if (!np || !res->nstops)
+	if (!np || route->nstops < 2)
 		return TS_OK;
 	size_t nb = np / 4;
 	out->blocks = calloc(nb, sizeof *out->blocks);
 	if (!out->blocks)
 		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
-	double first = res->stops[0].position_m, last = res->stops[res->nstops - 1].position_m;
+	/* the run's first and last stop (the route's: a failed run has not
+	 * reached its last) */
+	double first = route->stops[0].at_m, last = route->stops[route->nstops - 1].at_m;
 	for (size_t k = 0; k < nb; k++) {
 		const struct ts_signal *a = &route->signals[k], *b = &route->signals[k + 1];
 		double x[4], t[4];
@@ -104,6 +106,41 @@ enum ts_status ts_blocking_times(const struct ts_route *route, double train_leng
 		o->blocking_s = o->end_s - o->start_s;
 	}
 	return TS_OK;
+}
+
+enum ts_status ts_blocking_run(const struct ts_route *route, const struct ts_train *train,
+			       const struct ts_sim_opts *opts, struct ts_blocking *out,
+			       struct ts_sim_result *res, struct ts_err *e)
+{
+	memset(out, 0, sizeof *out);
+	struct ts_sim_result own;
+	struct ts_sim_result *r = res ? res : &own;
+	memset(r, 0, sizeof *r);
+	size_t n = ts_blocking_points(route, train->length_m, NULL);
+	double *x = n ? malloc(n * sizeof *x) : NULL;
+	if (n && !x)
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	ts_blocking_points(route, train->length_m, x);
+	struct ts_sim_opts o = *opts;
+	o.timing_m = x;
+	o.ntiming = n;
+	struct ts_sim *sim = NULL;
+	enum ts_status st = ts_sim_new(route, train, &o, &sim, e);
+	if (!st) {
+		st = ts_sim_run(sim, r, e);
+		/* a failed run leaves its course up to the failure: the blocks it
+		 * cleared, and the others not cleared */
+		struct ts_err e2;
+		ts_err_init(&e2);
+		enum ts_status sb = ts_blocking_times(route, train->length_m, r, out, st ? &e2 : e);
+		if (!st)
+			st = sb;
+	}
+	ts_sim_free(sim);
+	free(x);
+	if (!res)
+		ts_sim_result_release(&own);
+	return st;
 }
 
 enum ts_status ts_headway(const struct ts_blocking *a, const struct ts_blocking *b,

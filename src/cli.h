@@ -187,6 +187,7 @@ int cli_write_outputs(struct ts_outdir **od, const struct cli_output *outs, size
 int cmd_forces(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_timetable_build(int argc, char **argv);
+int cmd_headway(int argc, char **argv);
 int cmd_maxload(int argc, char **argv);
 int cmd_maxgrade(int argc, char **argv);
 int cmd_timetable(int argc, char **argv);

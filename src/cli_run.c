@@ -416,6 +416,33 @@ static enum ts_status blocking_points(struct args *a, const struct ts_route *rt,
 	return TS_OK;
 }
 
+/* A run that failed with --blocking: what its blocking times are up to the
+ * failure, appended to the message (the blocks it never cleared have none) */
+static void blocking_failed(const struct ts_route *rt, const struct ts_train *t,
+			    const struct ts_sim_result *res, struct ts_err *e)
+{
+	struct ts_blocking blk;
+	struct ts_err e2;
+	ts_err_init(&e2);
+	if (ts_blocking_times(rt, t->length_m, res, &blk, &e2))
+		return;
+	size_t cleared = 0;
+	while (cleared < blk.nblocks && blk.blocks[cleared].cleared)
+		cleared++;
+	char msg[sizeof e->msg];
+	memcpy(msg, e->msg, sizeof msg);
+	ts_err_init(e);
+	if (cleared < blk.nblocks)
+		ts_err_set(e, TS_ERR_PHYSICS, "%.700s; its blocking times: %zu of the %zu block "
+			   "sections cleared, none from %.60s-%.60s on (the train never clears it)",
+			   msg, cleared, blk.nblocks, rt->signals[blk.blocks[cleared].entry].name,
+			   rt->signals[blk.blocks[cleared].exit].name);
+	else
+		ts_err_set(e, TS_ERR_PHYSICS, "%.700s; its blocking times: all %zu block sections "
+			   "cleared", msg, blk.nblocks);
+	ts_blocking_release(&blk);
+}
+
 int cmd_run(int argc, char **argv)
 {
 	static struct args a;
@@ -452,6 +479,8 @@ int cmd_run(int argc, char **argv)
 	    (a.dynamics && dynamics(&a, t, &res, &dyn, &e))) {
 		if (!e.status)
 			ts_err_set(&e, TS_ERR_NOMEM, "out of memory");
+		if (e.status == TS_ERR_PHYSICS && a.blocking && sim)
+			blocking_failed(rt, t, &res, &e);
 		rc = cli_fail(&e);
 		goto done;
 	}

@@ -15,6 +15,7 @@ static const char usage[] =
 	"  maxload    the heaviest trailing load behind given locomotives\n"
 	"  maxgrade   the steepest gradient a train can take\n"
 	"  timetable  a timetable against the minimum running time; energy-efficient driving\n"
+	"  headway    the least headway between trains on a line with signals\n"
 	"  convert    a railtoolkit or OSRD file as the equivalent trainsim file\n"
 	"  modes      bounce and pitch modes of a vehicle body\n"
 	"  excite     excitation frequencies of a speed against track and vehicle modes\n"
@@ -34,6 +35,7 @@ static const struct command commands[] = {
 	{"maxload", cmd_maxload},
 	{"maxgrade", cmd_maxgrade},
 	{"timetable", cmd_timetable},
+	{"headway", cmd_headway},
 	{"convert", cmd_convert},
 	{"modes", cmd_modes},
 	{"excite", cmd_excite},

@@ -62,6 +62,17 @@ enum ts_status ts_blocking_times(const struct ts_route *route, double train_leng
 				 struct ts_err *e);
 void ts_blocking_release(struct ts_blocking *b);
 
+/**
+ * Run @train over @route (the simulator made with @opts, its timing points
+ * those of ts_blocking_points) and fill @out with its blocking times; the
+ * run into @res (NULL: not kept).  A run that fails is its error (the
+ * simulator's, with the place and cause), @out then holding the blocks of
+ * the run up to there: those it cleared, and not cleared the rest.
+ */
+enum ts_status ts_blocking_run(const struct ts_route *route, const struct ts_train *train,
+			       const struct ts_sim_opts *opts, struct ts_blocking *out,
+			       struct ts_sim_result *res, struct ts_err *e);
+
 /** The least headway between a train A and a train B after it on the same
  * blocks: the least time between their departures such that no block's
  * blocking time of B begins before A's ends. */
