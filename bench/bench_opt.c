@@ -3,12 +3,15 @@
  * along routes/ostsachsen.yaml (50 km/h), a 6 x 6 steady load table,
  * timetable --eco on the regional timetable and on the 101.8 km section of
  * routes/ostsachsen.yaml, and a timetable built and checked for the ten
- * stops of routes/ostsachsen_stations.yaml in both directions.  Prints the
+ * stops of routes/ostsachsen_stations.yaml in both directions, blocking
+ * times over 100 km with 60 signals, and the headways of 10 trains (45
+ * pairs and each behind itself) on the demo line.  Prints the
  * median wall time per search, the evaluations used and, for the long
  * section, the peak resident memory. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 #include <time.h>
 
@@ -230,6 +233,114 @@ static void bench_build(const char *file)
 	       feasible ? "feasible" : "NOT FEASIBLE");
 }
 
+/* Blocking times of a run over the 101.8 km Ostsachsen line with 60 main
+ * signals every 1.7 km (distant signals 1000 m before, as routes/demo.yaml
+ * assumes): the run alone, and the run timed at their 236 places with the
+ * blocking times (target: under 10 % more) */
+static void bench_blocking(struct ts_stock *st)
+{
+	enum { RUNS = 21, NSIG = 60 };
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_route *r;
+	struct ts_train *t;
+	if (ts_route_load("routes/ostsachsen.yaml", &r, &e) || ts_train_build(st, "db_425", &t, &e)) {
+		printf("bench: %s\n", e.msg);
+		return;
+	}
+	struct ts_signal sig[NSIG];
+	for (int k = 0; k < NSIG; k++)
+		sig[k] = (struct ts_signal){"", 1200.0 + 1700.0 * k, 1000, 150, 50, 6, 9, 3, 0, 0};
+	r->signals = sig;
+	r->nsignals = NSIG;
+	double plain[RUNS], timed[RUNS];
+	size_t nb = 0;
+	for (int k = 0; k < RUNS; k++) {
+		struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+		struct ts_sim *sim;
+		struct ts_sim_result res;
+		double t0 = now();
+		if (ts_sim_new(r, t, &so, &sim, &e) || ts_sim_run(sim, &res, &e)) {
+			printf("bench: %s\n", e.msg);
+			break;
+		}
+		plain[k] = now() - t0;
+		ts_sim_result_release(&res);
+		ts_sim_free(sim);
+		struct ts_blocking b;
+		t0 = now();
+		if (ts_blocking_run(r, t, &so, &b, NULL, &e)) {
+			printf("bench: %s\n", e.msg);
+			break;
+		}
+		timed[k] = now() - t0;
+		nb = b.nblocks;
+		ts_blocking_release(&b);
+	}
+	r->signals = NULL;
+	r->nsignals = 0;
+	qsort(plain, RUNS, sizeof *plain, cmp);
+	qsort(timed, RUNS, sizeof *timed, cmp);
+	printf("%-44s median %7.2f ms, with %zu blocking times %7.2f ms (+%.1f %%; target: under "
+	       "10 %%)\n", "run 101.8 km, 60 signals", plain[RUNS / 2] * 1e3, nb,
+	       timed[RUNS / 2] * 1e3, 100 * (timed[RUNS / 2] / plain[RUNS / 2] - 1));
+	ts_train_free(t);
+	ts_route_free(r);
+}
+
+/* The headways of 10 trains behind one another on the demo line with its
+ * signals: each run with its blocking times, then every pair (target:
+ * under 0.5 s in all) */
+static void bench_headways(struct ts_stock *st)
+{
+	enum { RUNS = 5, N = 10 };
+	static const char *const specs[N] = {
+		"db_425", "el18", "el18 + 5*wagon_4x18t", "el18 + 10*wagon_4x18t",
+		"el18 + 15*wagon_4x18t", "db_642", "db_v90 + 5*facs_124", "class_66 + 10*facs_124",
+		"el18 + 6*db_bpmz", "2*el18 + 20*wagon_4x18t"};
+	struct ts_err e;
+	ts_err_init(&e);
+	struct ts_route *r;
+	if (ts_route_load("routes/demo.yaml", &r, &e)) {
+		printf("bench: %s\n", e.msg);
+		return;
+	}
+	double dt[RUNS];
+	double hmax = 0;
+	for (int k = 0; k < RUNS; k++) {
+		double t0 = now();
+		struct ts_train *t[N] = {0};
+		struct ts_blocking b[N];
+		memset(b, 0, sizeof b);
+		struct ts_sim_opts so = TS_SIM_OPTS_INIT;
+		for (int i = 0; i < N; i++)
+			if (ts_train_build(st, specs[i], &t[i], &e) ||
+			    ts_blocking_run(r, t[i], &so, &b[i], NULL, &e)) {
+				printf("bench: %s: %s\n", specs[i], e.msg);
+				return;
+			}
+		for (int i = 0; i < N; i++)
+			for (int j = 0; j < N; j++) {
+				struct ts_headway h;
+				if (ts_headway(&b[i], &b[j], &h, &e)) {
+					printf("bench: %s\n", e.msg);
+					return;
+				}
+				if (h.headway_s > hmax)
+					hmax = h.headway_s;
+			}
+		dt[k] = now() - t0;
+		for (int i = 0; i < N; i++) {
+			ts_blocking_release(&b[i]);
+			ts_train_free(t[i]);
+		}
+	}
+	qsort(dt, RUNS, sizeof *dt, cmp);
+	printf("%-44s median %7.1f ms for 10 runs and 100 pairs, largest %.1f s (target: under "
+	       "0.5 s)\n", "headways of 10 trains, demo line", dt[RUNS / 2] * 1e3, hmax);
+	ts_route_free(r);
+}
+
 int main(void)
 {
 	struct ts_err e;
@@ -245,6 +356,8 @@ int main(void)
 	bench_table(st);
 	bench_eco("timetables/regional_demo.yaml");
 	bench_build("routes/ostsachsen_stations.yaml");
+	bench_blocking(st);
+	bench_headways(st);
 	/* the real East Saxony line, 101.8 km, 286 gradient pieces (target: under
 	 * 0.5 s a search) */
 	struct ts_route *ost;
