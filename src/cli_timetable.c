@@ -33,6 +33,10 @@ static const char usage[] =
 	"                        as for `trainsim run` (every start from rest at a stop\n"
 	"                        must leave that acceleration; default 0.01 m/s2 for a\n"
 	"                        train with a wagon, else 0.02; 0: the physics alone)\n"
+	"  --blocking            the blocking time of every block section of the route's\n"
+	"                        signals the driven run uses, on the clock (as `trainsim\n"
+	"                        run --blocking`), in the text, the JSON (\"blocking\") and\n"
+	"                        blocking.csv of --out; the picture draws them as stairs\n"
 	"  --json                one JSON object on stdout\n"
 	"  --csv FILE            the driven course (columns as `trainsim run --csv`)\n"
 	"  --sections-csv FILE   the section table as CSV: from, to, scheduled_s,\n"
@@ -53,7 +57,7 @@ static const char usage[] =
 	"                        FILE goes into DIR\n";
 
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
-       OPT_MIN_START_ACCEL, OPT_ADVICE_CSV, OPT_SECTIONS_CSV };
+       OPT_MIN_START_ACCEL, OPT_ADVICE_CSV, OPT_SECTIONS_CSV, OPT_BLOCKING };
 
 struct args {
 	struct cli_common c;
@@ -79,6 +83,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"plot", required_argument, NULL, OPT_PLOT},
 		{"advice-csv", required_argument, NULL, OPT_ADVICE_CSV},
 		{"sections-csv", required_argument, NULL, OPT_SECTIONS_CSV},
+		{"blocking", no_argument, NULL, OPT_BLOCKING},
 		{NULL, 0, NULL, 0}};
 	struct ts_tt_check_opts co = TS_TT_CHECK_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -105,6 +110,9 @@ static int parse(int argc, char **argv, struct args *a)
 			break;
 		case OPT_SECTIONS_CSV:
 			a->sections_csv = optarg;
+			break;
+		case OPT_BLOCKING:
+			a->co.blocking = 1;
 			break;
 		case OPT_MIN_START_ACCEL:
 			if (cli_min_start_accel("timetable", optarg, &so->min_start_accel_mps2))
@@ -167,7 +175,8 @@ static enum ts_status draw_graph(const char *path, const void *arg, struct ts_er
  * --advice-csv, and the pictures */
 static int write_files(const struct args *a, struct ts_outdir **od, const struct ts_buf *course,
 		       const struct ts_buf *js, const struct ts_buf *advice,
-		       const struct ts_buf *sections, const struct graph *g)
+		       const struct ts_buf *sections, const struct ts_buf *blocking,
+		       const struct graph *g)
 {
 	struct cli_output outs[CLI_MAX_OUTPUTS];
 	size_t n = 0;
@@ -177,6 +186,8 @@ static int write_files(const struct args *a, struct ts_outdir **od, const struct
 		outs[n++] = (struct cli_output){"sections.csv", 1, sections};
 		if (a->co.eco)
 			outs[n++] = (struct cli_output){"advice.csv", 1, advice};
+		if (a->co.blocking)
+			outs[n++] = (struct cli_output){"blocking.csv", 1, blocking};
 	}
 	if (a->csv)
 		outs[n++] = (struct cli_output){a->csv, 0, course};
@@ -221,11 +232,16 @@ int cmd_timetable(int argc, char **argv)
 	struct ts_tt_check chk;
 	memset(&chk, 0, sizeof chk);
 	struct ts_buf out = TS_BUF_INIT, js = TS_BUF_INIT, course = TS_BUF_INIT, advice = TS_BUF_INIT,
-		      sections = TS_BUF_INIT;
+		      sections = TS_BUF_INIT, blocking = TS_BUF_INIT;
 	struct ts_outdir *od = NULL;
 	if (ts_timetable_load(a.file, &tt, &e) || open_route(&a, tt, &rt, &e) ||
 	    !(stock = cli_stock_open(&a.c, &e)) ||
 	    ts_train_build_at(stock, tt->train, tt->file, tt->train_line, tt->train_col, &t, &e) ||
+	    (a.co.blocking && rt->nsignals < 2 &&
+	     ts_err_set(&e, TS_ERR_INPUT, "--blocking: route '%s' (%s) has %zu signal%s facing "
+			"the direction of travel, so no block section (expected `signals:` in "
+			"the route file; docs/FORMATS.md)", rt->name, rt->file, rt->nsignals,
+			rt->nsignals == 1 ? "" : "s")) ||
 	    ts_sim_new(rt, t, &a.co.sim, &sim, &e) ||
 	    /* --out waits here for another run writing DIR, and stages the set */
 	    (a.outdir && ts_outdir_begin(a.outdir, cli_tmps(), &od, &e)) ||
@@ -240,11 +256,13 @@ int cmd_timetable(int argc, char **argv)
 	if (a.co.eco)
 		ts_report_advice_csv(&advice, rt, chk.drives, chk.nsections);
 	ts_report_sections_csv(&sections, rt, &chk);
+	if (a.co.blocking)
+		ts_report_blocking_csv(&blocking, rt, &chk.blocking);
 	ts_report_timetable_json(&js, tt, rt, t, &chk);
 	if (!a.c.json)
 		ts_report_timetable_text(&out, tt, rt, t, &chk);
 	struct graph g = {tt, rt, t, &chk};
-	rc = write_files(&a, &od, &course, &js, &advice, &sections, &g);
+	rc = write_files(&a, &od, &course, &js, &advice, &sections, &blocking, &g);
 	if (!rc)
 		rc = cli_stdout(a.c.json ? &js : &out);
 done:
@@ -256,6 +274,7 @@ done:
 	ts_buf_release(&course);
 	ts_buf_release(&advice);
 	ts_buf_release(&sections);
+	ts_buf_release(&blocking);
 	ts_timetable_check_release(&chk);
 	ts_sim_free(sim);
 	ts_train_free(t);

@@ -464,6 +464,8 @@ void ts_report_timetable_json(struct ts_buf *b, const struct ts_timetable *tt,
 		ts_json_close(&j, '}');
 	}
 	ts_json_close(&j, ']');
+	if (c->blocking.blocks)
+		json_blocking(&j, rt, &c->blocking);
 	ts_json_close(&j, '}');
 }
 

@@ -184,10 +184,11 @@ static void text_stops(struct ts_buf *b, const struct ts_route *rt, const struct
 
 /* the blocking time of each block section the run uses, with its parts;
  * a block the run does not clear shows its start only */
-static void text_blocking(struct ts_buf *b, const struct ts_route *rt, const struct ts_blocking *blk)
+static void text_blocking(struct ts_buf *b, const struct ts_route *rt, const struct ts_blocking *blk,
+			  int clock)
 {
-	ts_buf_printf(b, "\nblocking times (s from the first departure; parts: setup + reaction + "
-			 "approach + running + clearing + release)\n");
+	ts_buf_printf(b, "\nblocking times (%s; parts: setup + reaction + approach + running + "
+			 "clearing + release, s)\n", clock ? "on the clock" : "s from the first departure");
 	ts_buf_printf(b, "%-21s %9s %9s %9s %9s %9s  %s\n", "block", "from km", "to km", "start",
 		      "end", "blocking", "parts");
 	for (size_t k = 0; k < blk->nblocks; k++) {
@@ -195,12 +196,19 @@ static void text_blocking(struct ts_buf *b, const struct ts_route *rt, const str
 		char name[64];
 		snprintf(name, sizeof name, "%.10s-%.10s", rt->signals[x->entry].name,
 			 rt->signals[x->exit].name);
-		ts_buf_printf(b, "%-21s %9.3f %9.3f %9.1f", name,
-			      ts_route_chainage(rt, x->from_m) / 1000,
-			      ts_route_chainage(rt, x->to_m) / 1000, x->start_s);
+		char t0[16], t1[16];
+		if (clock) {
+			ts_clock(t0, sizeof t0, x->start_s);
+			ts_clock(t1, sizeof t1, x->end_s);
+		} else {
+			snprintf(t0, sizeof t0, "%.1f", x->start_s);
+			snprintf(t1, sizeof t1, "%.1f", x->end_s);
+		}
+		ts_buf_printf(b, "%-21s %9.3f %9.3f %9s", name, ts_route_chainage(rt, x->from_m) / 1000,
+			      ts_route_chainage(rt, x->to_m) / 1000, t0);
 		if (x->cleared)
-			ts_buf_printf(b, " %9.1f %9.1f  %.0f + %.0f + %.1f + %.1f + %.1f + %.0f\n",
-				      x->end_s, x->blocking_s, x->setup_s, x->reaction_s, x->approach_s,
+			ts_buf_printf(b, " %9s %9.1f  %.0f + %.0f + %.1f + %.1f + %.1f + %.0f\n", t1,
+				      x->blocking_s, x->setup_s, x->reaction_s, x->approach_s,
 				      x->running_s, x->clearing_s, x->release_s);
 		else
 			ts_buf_printf(b, " %9s %9s  not cleared: the run ends before the rear clears "
@@ -260,7 +268,7 @@ void ts_report_run_text(struct ts_buf *b, const struct ts_route *rt, const struc
 	if (adv)
 		text_advice(b, rt, adv->drives, adv->nsections);
 	if (blk)
-		text_blocking(b, rt, blk);
+		text_blocking(b, rt, blk, 0);
 }
 
 /* ---- a timetable ---- */
@@ -411,6 +419,8 @@ void ts_report_timetable_text(struct ts_buf *b, const struct ts_timetable *tt,
 	text_tt_stops(b, tt, c);
 	if (c->eco)
 		text_advice(b, rt, c->drives, c->nsections);
+	if (c->blocking.blocks)
+		text_blocking(b, rt, &c->blocking, 1);
 }
 
 /* ---- one answer of maxload and maxgrade ---- */

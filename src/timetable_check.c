@@ -34,6 +34,7 @@ void ts_timetable_check_release(struct ts_tt_check *c)
 	free(c->drives);
 	free(c->minimum_arrival_s);
 	free(c->passes);
+	ts_blocking_release(&c->blocking);
 	ts_sim_result_release(&c->driven);
 	ts_sim_result_release(&c->fastest);
 	memset(c, 0, sizeof *c);
@@ -162,11 +163,30 @@ static enum ts_status record_runs(const struct ts_timetable *tt, const struct ts
 	for (size_t k = 1; k + 1 < tt->nstops; k++)
 		dwelt.stops[k].dwell_s = c->driven_departure_s[k] - c->driven_arrival_s[k];
 	struct ts_sim_opts so = o->sim;
-	so.record = 1;
+	so.record = o->record;
+	/* with blocking, the driven run timed at the places of its blocks */
+	size_t np = o->blocking ? ts_blocking_points(rt, t->length_m, NULL) : 0;
+	double *x = np ? malloc(np * sizeof *x) : NULL;
+	if (np && !x) {
+		free(dwelt.stops);
+		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	}
+	ts_blocking_points(rt, t->length_m, x);
+	so.timing_m = x;
+	so.ntiming = np;
 	struct ts_sim *rec = NULL;
 	enum ts_status st = ts_sim_new(&dwelt, t, &so, &rec, e);
 	if (!st)
 		st = ts_sim_run_drive(rec, c->drives, &c->driven, e);
+	if (!st && o->blocking) {
+		/* on the clock: the run leaves its first stop on time */
+		st = ts_blocking_times(rt, t->length_m, &c->driven, &c->blocking, e);
+		for (size_t k = 0; !st && k < c->blocking.nblocks; k++) {
+			c->blocking.blocks[k].start_s += tt->stops[0].depart_s;
+			c->blocking.blocks[k].end_s += tt->stops[0].depart_s;
+		}
+	}
+	free(x);
 	/* the simulator reads the dwells as it runs */
 	for (size_t k = 1; k + 1 < tt->nstops; k++)
 		dwelt.stops[k].dwell_s = c->minimum_departure_s[k] - c->minimum_arrival_s[k];
@@ -251,5 +271,5 @@ enum ts_status ts_timetable_check(struct ts_sim *sim, const struct ts_timetable 
 		c->passes[k].minimum_s += c->minimum_departure_s[c->passes[k].section];
 	if ((st = check_pass_times(tt, c, e)))
 		return st;
-	return o->record ? record_runs(tt, rt, t, o, c, e) : TS_OK;
+	return o->record || o->blocking ? record_runs(tt, rt, t, o, c, e) : TS_OK;
 }

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "trainsim/blocking.h"
 #include "trainsim/opt.h"
 #include "trainsim/sim.h"
 
@@ -140,8 +141,10 @@ struct ts_tt_check_opts {
 				    while arriving on time (ts_opt_eco_section) */
 	int record;              /* also run the whole driven course with record on */
 	int record_fastest;      /* with record and eco, also the minimum-time course */
+	int blocking;            /* the blocking times of the driven run over the route's
+				    block sections (ts_blocking_times; on the clock) */
 };
-#define TS_TT_CHECK_OPTS_INIT {TS_SIM_OPTS_INIT, TS_OPT_OPTS_INIT, 0, 0, 0}
+#define TS_TT_CHECK_OPTS_INIT {TS_SIM_OPTS_INIT, TS_OPT_OPTS_INIT, 0, 0, 0, 0}
 
 /** A checked timetable: caller-owned, filled by ts_timetable_check, freed by
  * ts_timetable_check_release.  Times in s, clock times in s since midnight,
@@ -173,6 +176,9 @@ struct ts_tt_check {
 	 * timetable's dwells at its stops (whose names they borrow from the
 	 * route); zeroed otherwise */
 	struct ts_sim_result driven, fastest;
+	/* with blocking: the driven run's blocking times, start_s and end_s on
+	 * the clock (s since midnight); zeroed otherwise */
+	struct ts_blocking blocking;
 };
 
 /**
