@@ -53,3 +53,51 @@ stops:
   - {at: 42 km,   name: Alpha}
 tunnels:
   - {from: 17.4 km, to: 19.0 km, factor: 2.0}   # 23.0-24.6
+# Signals, mirrored BY HAND from routes/demo.yaml: each signal at 42 km - at,
+# the down signals there (Delta -> Alpha) the up signals here, the up ones
+# the down ones, listed ascending again (so in reverse order), with their
+# names and distant signals (1000 m before each in its direction of
+# travel, none for Delta exit and Alpha exit) and the same blocking: line;
+# routes/demo.yaml's `at` (km) after each.
+signals:
+  # up: Delta -> Alpha (routes/demo.yaml's down signals)
+  - {at: 0.1 km, name: Delta exit}                         # 41.9
+  - {at: 2.8 km, name: Block 39.2, distant: 1000 m}        # 39.2
+  - {at: 5.5 km, name: Block 36.5, distant: 1000 m}        # 36.5
+  - {at: 8.2 km, name: Block 33.8, distant: 1000 m}        # 33.8
+  - {at: 10.9 km, name: Block 31.1, distant: 1000 m}       # 31.1
+  - {at: 13.6 km, name: Charlie entry, distant: 1000 m}    # 28.4
+  - {at: 14.2 km, name: Charlie exit, distant: 1000 m}     # 27.8
+  - {at: 16.7 km, name: Block 25.3, distant: 1000 m}       # 25.3
+  - {at: 19.2 km, name: Block 22.8, distant: 1000 m}       # 22.8
+  - {at: 21.7 km, name: Block 20.3, distant: 1000 m}       # 20.3
+  - {at: 24.2 km, name: Block 17.8, distant: 1000 m}       # 17.8
+  - {at: 26.9 km, name: Bravo entry, distant: 1000 m}      # 15.1
+  - {at: 27.5 km, name: Bravo exit, distant: 1000 m}       # 14.5
+  - {at: 29.9 km, name: Block 12.1, distant: 1000 m}       # 12.1
+  - {at: 32.4 km, name: Block 9.6, distant: 1000 m}        # 9.6
+  - {at: 34.9 km, name: Block 7.1, distant: 1000 m}        # 7.1
+  - {at: 37.3 km, name: Block 4.7, distant: 1000 m}        # 4.7
+  - {at: 39.4 km, name: Block 2.6, distant: 1000 m}        # 2.6
+  - {at: 41.5 km, name: Alpha entry, distant: 1000 m}      # 0.5
+  # down: Alpha -> Delta (routes/demo.yaml's up signals)
+  - {at: 0.5 km, name: Delta entry, direction: down, distant: 1000 m}       # 41.5
+  - {at: 3.2 km, name: Block 38.8, direction: down, distant: 1000 m}        # 38.8
+  - {at: 5.9 km, name: Block 36.1, direction: down, distant: 1000 m}        # 36.1
+  - {at: 8.6 km, name: Block 33.4, direction: down, distant: 1000 m}        # 33.4
+  - {at: 11.3 km, name: Block 30.7, direction: down, distant: 1000 m}       # 30.7
+  - {at: 14.0 km, name: Charlie exit, direction: down, distant: 1000 m}     # 28.0
+  - {at: 14.6 km, name: Charlie entry, direction: down, distant: 1000 m}    # 27.4
+  - {at: 17.5 km, name: Block 24.5, direction: down, distant: 1000 m}       # 24.5
+  - {at: 20.0 km, name: Block 22.0, direction: down, distant: 1000 m}       # 22.0
+  - {at: 22.5 km, name: Block 19.5, direction: down, distant: 1000 m}       # 19.5
+  - {at: 25.0 km, name: Block 17.0, direction: down, distant: 1000 m}       # 17.0
+  - {at: 27.3 km, name: Bravo exit, direction: down, distant: 1000 m}       # 14.7
+  - {at: 27.9 km, name: Bravo entry, direction: down, distant: 1000 m}      # 14.1
+  - {at: 30.0 km, name: Block 12.0, direction: down, distant: 1000 m}       # 12.0
+  - {at: 32.1 km, name: Block 9.9, direction: down, distant: 1000 m}        # 9.9
+  - {at: 34.5 km, name: Block 7.5, direction: down, distant: 1000 m}        # 7.5
+  - {at: 37.0 km, name: Block 5.0, direction: down, distant: 1000 m}        # 5.0
+  - {at: 39.5 km, name: Block 2.5, direction: down, distant: 1000 m}        # 2.5
+  - {at: 41.9 km, name: Alpha exit, direction: down}                        # 0.1
+blocking: {sighting: 150 m, overlap: 50 m, setup: 6 s, reaction: 9 s, release: 3 s}
