@@ -22,6 +22,7 @@
  * over the blocks both clear, and for two trains alike the largest
  * blocking time. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -45,6 +46,11 @@ size_t ts_blocking_points(const struct ts_route *route, double train_length_m, d
 	for (size_t k = 0; out && k < n; k++)
 		block_places(route, k, train_length_m, out + 4 * k);
 	return 4 * n;
+}
+
+void ts_block_name(char *buf, size_t n, const struct ts_route *route, const struct ts_block *b)
+{
+	snprintf(buf, n, "%s-%s", route->signals[b->entry].name, route->signals[b->exit].name);
 }
 
 void ts_blocking_release(struct ts_blocking *b)

@@ -16,6 +16,7 @@ enum {
 	OPT_STOCK = 256, OPT_GRAVITY, OPT_CURVE_MODEL, OPT_EXACT_GRADIENT, OPT_ADHESION,
 	OPT_TRACTIVE_EFFORT, OPT_JSON, OPT_HELP, OPT_TRAIN,
 	OPT_REVERSE,            /* --reverse: in the options of the commands that run a route */
+	OPT_SIM_MASS_MODEL, OPT_SIM_RTOL, OPT_SIM_MIN_START_ACCEL, /* cli_sim.h */
 	OPT_FROM_STOP, OPT_TO_STOP, OPT_STOPS, /* --from STOP, --to STOP: of those that run part of one */
 	OPT_CMD_BASE = 300,
 	CLI_OPT_END = 384       /* above every option value */
@@ -126,6 +127,7 @@ struct ts_stock *cli_stock_open(const struct cli_common *c, struct ts_err *e);
  * @e set. */
 enum ts_status cli_route_open(const struct cli_common *c, const char *path,
 			      struct ts_route **out, struct ts_err *e);
+
 
 /** --mass-model strip|point and --rtol R into @so; a usage error printed, -1. */
 int cli_mass_model(const char *cmd, const char *arg, struct ts_sim_opts *so);

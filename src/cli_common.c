@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "cli_sim.h"
 
 void cli_common_init(struct cli_common *c, const char *cmd)
 {
@@ -481,4 +482,18 @@ int cli_min_start_accel(const char *cmd, const char *arg, double *out)
 		return -1;
 	}
 	return 0;
+}
+
+int cli_sim_option(const char *cmd, int opt, const char *arg, struct ts_sim_opts *so)
+{
+	switch (opt) {
+	case OPT_SIM_MASS_MODEL:
+		return cli_mass_model(cmd, arg, so) ? -1 : 1;
+	case OPT_SIM_RTOL:
+		return cli_rtol(cmd, arg, so) ? -1 : 1;
+	case OPT_SIM_MIN_START_ACCEL:
+		return cli_min_start_accel(cmd, arg, &so->min_start_accel_mps2) ? -1 : 1;
+	default:
+		return 0;
+	}
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_sim.h"
 
 static const char usage[] =
 	"Usage: trainsim headway --route FILE --train A --train B [--reverse]\n"
@@ -32,8 +33,7 @@ static const char usage[] =
 	"  --exact-gradient, --mass-model M, --rtol R, --min-start-acceleration A\n"
 	"                        as for `trainsim run`\n";
 
-enum { OPT_ROUTE = OPT_CMD_BASE, OPT_HW_TRAIN, OPT_TRAINS, OPT_MASS_MODEL, OPT_RTOL,
-       OPT_MIN_START_ACCEL };
+enum { OPT_ROUTE = OPT_CMD_BASE, OPT_HW_TRAIN, OPT_TRAINS };
 
 #define MAX_TRAINS 32
 
@@ -69,9 +69,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"from", required_argument, NULL, OPT_FROM_STOP},
 		{"to", required_argument, NULL, OPT_TO_STOP},
 		{"stops", required_argument, NULL, OPT_STOPS},
-		{"mass-model", required_argument, NULL, OPT_MASS_MODEL},
-		{"rtol", required_argument, NULL, OPT_RTOL},
-		{"min-start-acceleration", required_argument, NULL, OPT_MIN_START_ACCEL},
+		CLI_SIM_OPTIONS,
 		{NULL, 0, NULL, 0}};
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	memset(a, 0, sizeof *a);
@@ -113,20 +111,9 @@ static int parse(int argc, char **argv, struct args *a)
 					break;
 			}
 			break;
-		case OPT_MASS_MODEL:
-			if (cli_mass_model("headway", optarg, &a->so))
-				return EXIT_USAGE;
-			break;
-		case OPT_RTOL:
-			if (cli_rtol("headway", optarg, &a->so))
-				return EXIT_USAGE;
-			break;
-		case OPT_MIN_START_ACCEL:
-			if (cli_min_start_accel("headway", optarg, &a->so.min_start_accel_mps2))
-				return EXIT_USAGE;
-			break;
 		default:
-			return EXIT_USAGE;
+			if (cli_sim_option("headway", opt, optarg, &a->so) != 1)
+				return EXIT_USAGE;
 		}
 	}
 	if (a->c.help) {
@@ -144,12 +131,6 @@ static int parse(int argc, char **argv, struct args *a)
 	return 0;
 }
 
-/* "A-B" of block @b of @rt into @buf */
-static void block_name(char *buf, size_t n, const struct ts_route *rt, const struct ts_block *b)
-{
-	snprintf(buf, n, "%s-%s", rt->signals[b->entry].name, rt->signals[b->exit].name);
-}
-
 static void text_pair(struct ts_buf *b, const struct ts_route *rt, const struct ts_train *lead,
 		      const struct ts_train *follow, const struct ts_blocking *bl,
 		      const struct ts_blocking *bf, const struct ts_headway *h)
@@ -160,7 +141,7 @@ static void text_pair(struct ts_buf *b, const struct ts_route *rt, const struct 
 		if (bf->blocks[j].entry == c->entry)
 			cf = &bf->blocks[j];
 	char name[160], clock[32];
-	block_name(name, sizeof name, rt, c);
+	ts_block_name(name, sizeof name, rt, c);
 	ts_clock(clock, sizeof clock, h->headway_s);
 	ts_buf_printf(b, "leading        %s (%.1f t, %.1f m)\n", lead->spec, lead->mass_kg / 1000,
 		      lead->length_m);
@@ -180,7 +161,7 @@ static void json_pair(struct ts_json *j, const struct ts_route *rt, const char *
 {
 	const struct ts_block *c = &bl->blocks[h->critical];
 	char name[160];
-	block_name(name, sizeof name, rt, c);
+	ts_block_name(name, sizeof name, rt, c);
 	double fs = NAN;
 	for (size_t k = 0; k < bf->nblocks; k++)
 		if (bf->blocks[k].entry == c->entry)

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_sim.h"
 
 static const char usage[] =
 	"Usage: trainsim timetable build --route FILE --train SPEC --depart HH:MM:SS\n"
@@ -43,7 +44,7 @@ static const char usage[] =
 	"                        as for `trainsim run` (give the same to the check)\n";
 
 enum { OPT_ROUTE = OPT_CMD_BASE, OPT_DEPART, OPT_SUPPLEMENT, OPT_ROUND, OPT_DWELL, OPT_NAME,
-       OPT_OUTFILE, OPT_MASS_MODEL, OPT_RTOL, OPT_MIN_START_ACCEL };
+       OPT_OUTFILE };
 
 struct args {
 	struct cli_common c;
@@ -68,9 +69,7 @@ static int parse(int argc, char **argv, struct args *a)
 		{"dwell", required_argument, NULL, OPT_DWELL},
 		{"name", required_argument, NULL, OPT_NAME},
 		{"output", required_argument, NULL, OPT_OUTFILE},
-		{"mass-model", required_argument, NULL, OPT_MASS_MODEL},
-		{"rtol", required_argument, NULL, OPT_RTOL},
-		{"min-start-acceleration", required_argument, NULL, OPT_MIN_START_ACCEL},
+		CLI_SIM_OPTIONS,
 		{NULL, 0, NULL, 0}};
 	struct ts_sim_opts so = TS_SIM_OPTS_INIT;
 	struct ts_tt_build_opts bo = TS_TT_BUILD_OPTS_INIT;
@@ -124,20 +123,9 @@ static int parse(int argc, char **argv, struct args *a)
 		case OPT_OUTFILE:
 			a->outfile = optarg;
 			break;
-		case OPT_MIN_START_ACCEL:
-			if (cli_min_start_accel(a->c.cmd, optarg, &a->so.min_start_accel_mps2))
-				return EXIT_USAGE;
-			break;
-		case OPT_MASS_MODEL:
-			if (cli_mass_model(a->c.cmd, optarg, &a->so))
-				return EXIT_USAGE;
-			break;
-		case OPT_RTOL:
-			if (cli_rtol(a->c.cmd, optarg, &a->so))
-				return EXIT_USAGE;
-			break;
 		default:
-			return EXIT_USAGE;
+			if (cli_sim_option(a->c.cmd, opt, optarg, &a->so) != 1)
+				return EXIT_USAGE;
 		}
 	}
 	if (a->c.help) {

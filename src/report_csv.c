@@ -167,7 +167,7 @@ void ts_report_blocking_csv(struct ts_buf *b, const struct ts_route *rt,
 		const struct ts_block *x = &blk->blocks[k];
 		const char *a = rt->signals[x->entry].name, *z = rt->signals[x->exit].name;
 		char name[160];
-		snprintf(name, sizeof name, "%s-%s", a, z);
+		ts_block_name(name, sizeof name, rt, x);
 		csv_field(b, name);
 		ts_buf_printf(b, ",");
 		csv_field(b, a);

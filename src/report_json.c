@@ -247,8 +247,7 @@ static void json_blocking(struct ts_json *j, const struct ts_route *rt, const st
 	for (size_t k = 0; k < blk->nblocks; k++) {
 		const struct ts_block *x = &blk->blocks[k];
 		char name[160];
-		snprintf(name, sizeof name, "%s-%s", rt->signals[x->entry].name,
-			 rt->signals[x->exit].name);
+		ts_block_name(name, sizeof name, rt, x);
 		ts_json_open(j, NULL, '{');
 		ts_json_str(j, "block", name);
 		ts_json_str(j, "entry", rt->signals[x->entry].name);

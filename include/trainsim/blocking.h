@@ -62,6 +62,10 @@ enum ts_status ts_blocking_times(const struct ts_route *route, double train_leng
 				 struct ts_err *e);
 void ts_blocking_release(struct ts_blocking *b);
 
+/** The name of block @b over @route, "ENTRY-EXIT" (its signals' names),
+ * into @buf of @n bytes. */
+void ts_block_name(char *buf, size_t n, const struct ts_route *route, const struct ts_block *b);
+
 /**
  * Run @train over @route (the simulator made with @opts, its timing points
  * those of ts_blocking_points) and fill @out with its blocking times; the
