@@ -52,9 +52,11 @@ static const char usage[] =
 	"                        eco run; infeasible sections in orange with the seconds\n"
 	"                        they lack, late arrivals and passes circled with the\n"
 	"                        seconds late, and underneath a strip of the delay at\n"
-	"                        each; as FILE.svg, FILE.png or FILE.pdf (the name's\n"
-	"                        ending chooses); may be repeated; with --out a relative\n"
-	"                        FILE goes into DIR\n";
+	"                        each; with --blocking the blocking-time stairs under the\n"
+	"                        runs, a box for each block section's blocking time\n"
+	"                        (start to end across, its signals down); as FILE.svg,\n"
+	"                        FILE.png or FILE.pdf (the name's ending chooses); may be\n"
+	"                        repeated; with --out a relative FILE goes into DIR\n";
 
 enum { OPT_ECO = OPT_CMD_BASE, OPT_CSV, OPT_OUT, OPT_MASS_MODEL, OPT_RTOL, OPT_PLOT,
        OPT_MIN_START_ACCEL, OPT_ADVICE_CSV, OPT_SECTIONS_CSV, OPT_BLOCKING };

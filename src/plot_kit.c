@@ -148,6 +148,11 @@ void ts_pk_area_of(const struct ts_pk_axes *a, struct ts_plot_area *out)
 	out->y0_px = a->y0;
 	out->x1_px = a->x1;
 	out->y1_px = a->y1;
+	out->xmin = a->xmin;
+	out->xmax = a->xmax;
+	out->ymin = a->ymin;
+	out->ymax = a->ymax;
+	out->y_down = a->y_down;
 }
 
 double ts_pk_nice_step(double span, double target)

@@ -1,8 +1,9 @@
 /* plot_timetable.c - the time-distance graph of a checked timetable:
  * distance down the side, time across, the stops served and passed, the
  * scheduled and passing times and the recorded runs on the check's clock,
- * infeasible sections and late arrivals and passes marked; under it the
- * driven run's delay at each arrival and timed pass on the same time axis. */
+ * the blocking-time stairs under them, infeasible sections and late
+ * arrivals and passes marked; under it the driven run's delay at each
+ * arrival and timed pass on the same time axis. */
 #include <math.h>
 #include <stdio.h>
 
@@ -72,6 +73,14 @@ static const double pass_dots[2] = {2, 3}; /* on, off in px */
 #define DELAY_BAR_W_PX 10
 #define DELAY_TICK_H_PX 10      /* the on-time tick's height, centred on zero */
 #define DELAY_YLABEL_DX_PX 52   /* the upright axis title left of the strip */
+/* the blocking-time stairs: each block section's box filled in
+ * TS_PLOT_RGB_BLOCKING at TS_PLOT_BAND_ALPHA (the legend's band swatch)
+ * on whole pixels, so that boxes meeting at a signal do not overlap, and
+ * outlined by a hairline at STAIRS_EDGE_ALPHA; a block not cleared dashed
+ * (ts_pk_dash) on its three known sides; each signal a tick of
+ * SIGNAL_TICK_PX inside the graph's right edge, by the distance axis */
+#define STAIRS_EDGE_ALPHA 0.55
+#define SIGNAL_TICK_PX 7
 
 /* round time steps, in minutes */
 static const double steps_min[] = {1, 2, 5, 10, 15, 20, 30, 60, 120, 180, 360, 720};
@@ -156,15 +165,37 @@ static void tt_title(cairo_t *cr, const struct tt_ctx *c)
 	ts_pk_title(cr, TITLE_X_PX, TS_PLOT_TIMETABLE_W_PX - 2 * TITLE_X_PX, head, sub);
 }
 
+/* Block @b can be drawn: it has a start, and an end after it when
+ * cleared. */
+static int drawn(const struct ts_block *b)
+{
+	return isfinite(b->start_s) && isfinite(b->from_m) && isfinite(b->to_m) &&
+	       (!b->cleared || (isfinite(b->end_s) && b->end_s >= b->start_s));
+}
+
 /* The graph's axes: from the first departure to the last arrival,
- * scheduled or run, across, the stops' positions down; the time step. */
+ * scheduled or run, across, the stops' positions down, each widened to
+ * hold the blocking-time stairs; the time step. */
 static struct ts_pk_axes tt_axes(const struct tt_ctx *c, double *tstep)
 {
 	const struct ts_timetable *tt = c->tt;
+	const struct ts_blocking *b = &c->chk->blocking;
 	double t0 = tt->stops[0].depart_s, t1 = tt->stops[tt->nstops - 1].arrive_s;
+	double p0 = tt_pos(c, 0), p1 = tt_pos(c, tt->nstops - 1);
 	for (int i = 0; i < 2; i++)
 		if (c->runs[i])
 			t1 = fmax(t1, run_clock(c, i, NULL, NULL));
+	/* the stairs: the first box begins before the departure (setup and
+	 * reaction), a block may reach past the first or the last stop */
+	for (size_t k = 0; k < b->nblocks; k++) {
+		if (!drawn(&b->blocks[k]))
+			continue;
+		t0 = fmin(t0, b->blocks[k].start_s);
+		if (b->blocks[k].cleared)
+			t1 = fmax(t1, b->blocks[k].end_s);
+		p0 = fmin(p0, b->blocks[k].from_m);
+		p1 = fmax(p1, b->blocks[k].to_m);
+	}
 	double span = t1 - t0;
 	if (!(span > 0))
 		span = TIME_MIN_SPAN_S;
@@ -175,7 +206,6 @@ static struct ts_pk_axes tt_axes(const struct tt_ctx *c, double *tstep)
 			*tstep = steps_min[i] * 60;
 			break;
 		}
-	double p0 = tt_pos(c, 0), p1 = tt_pos(c, tt->nstops - 1);
 	double pp = DISTANCE_MARGIN * fmax(p1 - p0, 1);
 	struct ts_pk_axes a = {LEFT_PX, TOP_PX, TS_PLOT_TIMETABLE_W_PX - RIGHT_MARGIN_PX, BOTTOM_PX,
 			       t0 - TIME_MARGIN * span, t1 + TIME_MARGIN * span, p0 - pp, p1 + pp, 1};
@@ -265,6 +295,59 @@ static void stations(cairo_t *cr, const struct ts_pk_axes *a, const struct tt_ct
 			last_any_y = yp;
 		}
 	}
+}
+
+/* The blocking-time stairs of the driven run, under the runs: each block
+ * a box from its start to its end across and from its entry to its exit
+ * signal down, a block not cleared open to the graph's right edge with a
+ * dashed outline; a tick for each signal at the right edge.  Returns the
+ * blocks drawn, the ones not cleared into *@nopen. */
+static size_t stairs(cairo_t *cr, const struct ts_pk_axes *a, const struct ts_blocking *b,
+		     size_t *nopen)
+{
+	size_t n = 0;
+	*nopen = 0;
+	cairo_set_line_width(cr, PK_HAIRLINE_PX);
+	for (size_t k = 0; k < b->nblocks; k++) {
+		const struct ts_block *bl = &b->blocks[k];
+		if (!drawn(bl))
+			continue;
+		n++;
+		double xa = floor(ts_pk_ax_x(a, bl->start_s)), ya = floor(ts_pk_ax_y(a, bl->from_m));
+		double yb = floor(ts_pk_ax_y(a, bl->to_m));
+		double xb = bl->cleared ? floor(ts_pk_ax_x(a, bl->end_s)) : ceil(a->x1);
+		ts_pk_rgba(cr, TS_PLOT_RGB_BLOCKING, TS_PLOT_BAND_ALPHA);
+		cairo_rectangle(cr, xa, ya, xb - xa, yb - ya);
+		cairo_fill(cr);
+		/* the hairlines on the pixels just inside the box */
+		double h = PK_HAIRLINE_PX / 2.0;
+		ts_pk_rgba(cr, TS_PLOT_RGB_BLOCKING, STAIRS_EDGE_ALPHA);
+		if (bl->cleared) {
+			cairo_rectangle(cr, xa + h, ya + h, xb - xa - 2 * h, yb - ya - 2 * h);
+		} else {
+			(*nopen)++;
+			cairo_set_dash(cr, ts_pk_dash, 2, 0);
+			cairo_move_to(cr, xb, ya + h);
+			cairo_line_to(cr, xa + h, ya + h);
+			cairo_line_to(cr, xa + h, yb - h);
+			cairo_line_to(cr, xb, yb - h);
+		}
+		cairo_stroke(cr);
+		cairo_set_dash(cr, NULL, 0, 0);
+	}
+	ts_pk_rgb(cr, TS_PLOT_RGB_BLOCKING);
+	for (size_t k = 0; k < b->nblocks; k++) {
+		const struct ts_block *bl = &b->blocks[k];
+		if (!drawn(bl))
+			continue;
+		for (int end = 0; end < 2; end++) {
+			double y = ts_pk_crisp(ts_pk_ax_y(a, end ? bl->to_m : bl->from_m));
+			cairo_move_to(cr, a->x1 - SIGNAL_TICK_PX, y);
+			cairo_line_to(cr, a->x1, y);
+		}
+	}
+	cairo_stroke(cr);
+	return n;
 }
 
 /* Section @i of the check is scheduled faster than the train can run it. */
@@ -543,6 +626,7 @@ static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout 
 	stations(cr, &a, c);
 
 	ts_pk_clip_to(cr, &a);
+	size_t nopen, nblocks = stairs(cr, &a, &c->chk->blocking, &nopen);
 	static const unsigned col[2] = {TS_PLOT_RGB_MINIMUM, TS_PLOT_RGB_ECO};
 	for (int i = 0; i < 2; i++) {
 		if (!c->runs[i])
@@ -559,7 +643,7 @@ static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout 
 	delay_marks(cr, &a, c, &nlate, &nlate_pass);
 	for (size_t j = 0; j < c->chk->npasses; j++)
 		ntimed += (size_t)timed(c, j);
-	struct ts_pk_legend_entry le[6] = {
+	struct ts_pk_legend_entry le[8] = {
 		{"scheduled", TS_PLOT_RGB_SCHEDULE, SCHEDULE_LINE_PX, PK_SWATCH_DASHED},
 		{"minimum-time run", TS_PLOT_RGB_MINIMUM, PK_DATA_LINE_PX, PK_SWATCH_LINE}};
 	size_t n = 2;
@@ -579,6 +663,14 @@ static void draw_timetable(cairo_t *cr, const void *vctx, struct ts_plot_layout 
 			: !nlate    ? "late pass (s late)"
 				    : "late arrival or pass (s late)",
 			TS_PLOT_RGB_LATE, LATE_MARKER_LINE_PX, PK_SWATCH_CIRCLE};
+	if (nblocks)
+		le[n++] = (struct ts_pk_legend_entry){"blocking time (block sections)",
+						      TS_PLOT_RGB_BLOCKING, PK_HAIRLINE_PX,
+						      PK_SWATCH_BAND};
+	if (nopen)
+		le[n++] = (struct ts_pk_legend_entry){"block not cleared (no end)",
+						      TS_PLOT_RGB_BLOCKING, PK_HAIRLINE_PX,
+						      PK_SWATCH_DASHED};
 	ts_pk_legend(cr, &a, le, n, 0, 1);
 	cairo_restore(cr);
 	ts_pk_frame(cr, &a);

@@ -49,12 +49,19 @@ enum ts_plot_format ts_plot_format_of(const char *path);
 #define TS_PLOT_RGB_ECO 0x2ca02c       /* timetable: the eco run */
 #define TS_PLOT_RGB_INFEASIBLE 0xff8c0a /* timetable: an infeasible section's schedule */
 #define TS_PLOT_RGB_LATE 0x8e24aa      /* timetable: late arrivals and passes, the delay bars */
+#define TS_PLOT_RGB_BLOCKING 0x1f77b4  /* timetable: the blocking-time stairs (at
+					  TS_PLOT_BAND_ALPHA over white) */
 #define TS_PLOT_RGB_AVAILABLE 0xd62728 /* effort: the available effort */
 #define TS_PLOT_RGB_RESISTANCE 0x1f5fbf /* effort: total resistance curves */
 
-/** A data area in px from the picture's top-left corner. */
+/** A data area in px from the picture's top-left corner, and the data its
+ * edges stand for: xmin at x0_px, xmax at x1_px; ymin at the bottom y1_px
+ * and ymax at the top y0_px, or with y_down ymin at the top (the
+ * timetable's distance). */
 struct ts_plot_area {
 	double x0_px, y0_px, x1_px, y1_px;
+	double xmin, xmax, ymin, ymax;
+	int y_down;
 };
 
 /**
@@ -157,9 +164,16 @@ enum ts_status ts_plot_profile_advice(const char *path, const struct ts_route *r
  * legend entry for each kind that occurs.  Under the graph, on its time
  * axis, the delay strip: the driven run's late_s at each arrival and each
  * timed pass as bars in TS_PLOT_RGB_LATE over a zero line, or with nothing
- * late the words "on time at every stop".  A check of another timetable
- * or route (its passes not @route's) or runs not recorded are
- * TS_ERR_INPUT.  All arguments are borrowed.
+ * late the words "on time at every stop".  With @chk->blocking (nblocks >
+ * 0) the blocking-time stairs under the runs: each block section's
+ * blocking time a box across its time (start_s to end_s) and down its
+ * length (from_m to to_m) in TS_PLOT_RGB_BLOCKING at TS_PLOT_BAND_ALPHA,
+ * lightly outlined, a block not cleared from its start to the graph's
+ * right edge with a dashed outline and no end; a tick at each of their
+ * signals inside the graph's right edge, a legend entry "blocking time
+ * (block sections)" (and "block not cleared" when one is not); the axes
+ * then hold the stairs.  A check of another timetable or route (its passes
+ * not @route's) or runs not recorded are TS_ERR_INPUT.  All arguments are borrowed.
  */
 enum ts_status ts_plot_timetable(const char *path, const struct ts_timetable *tt,
 				 const struct ts_route *route, const struct ts_train *train,

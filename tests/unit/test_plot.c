@@ -299,7 +299,7 @@ static void colour_check(const char *png, const char *what, unsigned rgb,
 static void size_check(const char *png, const struct ts_plot_layout *lay, int w, int h)
 {
 	struct count c;
-	struct ts_plot_area none = {0, 0, 0, 0};
+	struct ts_plot_area none = {.x0_px = 0};
 	CHECK(read_png(png, 0x123456, &none, &c) == 0, "%s reads back as PNG", png);
 	CHECK(c.w == w && c.h == h, "%s is %dx%d, want %dx%d", png, c.w, c.h, w, h);
 	CHECK(lay->width_px == w && lay->height_px == h, "layout %dx%d, want %dx%d", lay->width_px,
@@ -617,6 +617,45 @@ static long column_count(const char *png, unsigned want, int x, int y0, int y1,
 	return n;
 }
 
+/* Data @x, @y of area @a in px, as the picture mapped them. */
+static double area_x(const struct ts_plot_area *a, double x)
+{
+	return a->x0_px + (x - a->xmin) / (a->xmax - a->xmin) * (a->x1_px - a->x0_px);
+}
+
+static double area_y(const struct ts_plot_area *a, double y)
+{
+	double f = (y - a->ymin) / (a->ymax - a->ymin);
+	return a->y_down ? a->y0_px + f * (a->y1_px - a->y0_px) : a->y1_px - f * (a->y1_px - a->y0_px);
+}
+
+/* Pixels of @png near colour @want (near_colour) in columns [@xa, @xb)
+ * and rows [@ya, @yb), or with @out everywhere outside that box. */
+static long near_in(const char *png, unsigned want, double xa, double xb, double ya, double yb,
+		    int out)
+{
+	cairo_surface_t *s = cairo_image_surface_create_from_png(png);
+	if (cairo_surface_status(s)) {
+		cairo_surface_destroy(s);
+		return -1;
+	}
+	int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+	int stride = cairo_image_surface_get_stride(s);
+	const unsigned char *data = cairo_image_surface_get_data(s);
+	long n = 0;
+	for (int y = 0; y < h; y++) {
+		const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+		for (int x = 0; x < w; x++) {
+			int in = x >= xa && x < xb && y >= ya && y < yb;
+			if (in != !out)
+				continue;
+			n += near_colour(row[x], want);
+		}
+	}
+	cairo_surface_destroy(s);
+	return n;
+}
+
 static void band_checks(struct ts_stock *st)
 {
 	struct ts_err e;
@@ -911,8 +950,8 @@ static enum ts_status render_tt(const char *path, const void *ctx, struct ts_plo
 
 /* A timetable of @file for the train of @st over the route it runs
  * (ts_timetable_route: its stops served, the others between passed),
- * checked with @eco, the courses recorded unless @norecord; 0 when all
- * went well. */
+ * checked with @eco, the courses recorded unless @norecord, with
+ * @blocking the driven run's blocking times; 0 when all went well. */
 struct tt_case {
 	struct ts_timetable *tt;
 	struct ts_route *rt;
@@ -922,7 +961,7 @@ struct tt_case {
 };
 
 static int tt_case_open(struct tt_case *k, struct ts_stock *st, const char *file, int eco,
-			int norecord)
+			int norecord, int blocking)
 {
 	struct ts_err e;
 	ts_err_init(&e);
@@ -931,6 +970,7 @@ static int tt_case_open(struct tt_case *k, struct ts_stock *st, const char *file
 	o.eco = eco;
 	o.record = !norecord;
 	o.record_fastest = !norecord && eco;
+	o.blocking = blocking;
 	struct ts_route *whole = NULL;
 	if (ts_timetable_load(file, &k->tt, &e) || ts_route_load(k->tt->route, &whole, &e) ||
 	    ts_timetable_route(k->tt, whole, 0, &k->rt, &e) ||
@@ -980,7 +1020,7 @@ static long outside_both(const char *png, unsigned rgb, const struct ts_plot_are
 static void timetable_on_time_checks(struct ts_stock *st)
 {
 	struct tt_case k;
-	if (tt_case_open(&k, st, "timetables/regional_demo.yaml", 1, 0))
+	if (tt_case_open(&k, st, "timetables/regional_demo.yaml", 1, 0, 0))
 		goto done;
 	/* every section has slack (48.2, 26.2 and 46.4 s, the README's table):
 	 * the eco run arrives on time everywhere */
@@ -1004,6 +1044,12 @@ static void timetable_on_time_checks(struct ts_stock *st)
 		      n.inside + n.outside == 0, "on time: no infeasible colour");
 	CHECK(read_png(png, TS_PLOT_RGB_LATE, &lay.area[0], &n) == 0 && n.inside + n.outside == 0,
 	      "on time: no late colour");
+	/* without blocking times no stairs: neither their shade nor their ticks */
+	CHECK(k.chk.blocking.nblocks == 0 &&
+		      near_in(png, over_white(TS_PLOT_RGB_BLOCKING), 0, 0, 0, 0, 1) == 0,
+	      "no blocking: no stairs' shade");
+	CHECK(read_png(png, TS_PLOT_RGB_BLOCKING, &lay.area[0], &n) == 0 &&
+		      n.inside + n.outside == 0, "no blocking: no signal ticks");
 	path_in(svg, sizeof svg, "timetable.svg");
 	svg_text_checks(svg, "on time at every stop", 1);
 	svg_text_checks(svg, "late arrival (s late)", 0);
@@ -1042,7 +1088,7 @@ static void timetable_late_checks(struct ts_stock *st)
 	fprintf(f, knock_yaml, route);
 	fclose(f);
 	struct tt_case k;
-	if (tt_case_open(&k, st, file, 0, 0))
+	if (tt_case_open(&k, st, file, 0, 0, 0))
 		goto done;
 	const struct ts_tt_section *sc = k.chk.sections;
 	CHECK(k.chk.nsections == 3, "knock-on: %zu sections, want 3", k.chk.nsections);
@@ -1107,7 +1153,7 @@ static void timetable_late_checks(struct ts_stock *st)
 	      "an empty check: TS_ERR_INPUT");
 	CHECK(access(p, F_OK) != 0, "an empty check: no file");
 	tt_case_close(&k);
-	if (tt_case_open(&k, st, file, 0, 1))
+	if (tt_case_open(&k, st, file, 0, 1, 0))
 		goto done;
 	ts_err_init(&e);
 	CHECK(ts_plot_timetable(p, k.tt, k.rt, k.t, &k.chk, NULL, NULL, &e) == TS_ERR_INPUT,
@@ -1172,7 +1218,7 @@ static void timetable_pass_checks(struct ts_stock *st)
 	struct tt_case k;
 	/* without eco the driven run is the minimum-time run: it passes Bravo
 	 * at the earliest time, before the passing time, so on time */
-	if (tt_case_open(&k, st, file, 0, 0))
+	if (tt_case_open(&k, st, file, 0, 0, 0))
 		goto done;
 	CHECK(k.rt->npasses == 1 && k.chk.npasses == 1, "pass: %zu passes in the route, %zu checked, "
 	      "want Bravo", k.rt->npasses, k.chk.npasses);
@@ -1209,7 +1255,7 @@ static void timetable_pass_checks(struct ts_stock *st)
 	 * the minimum less: 11.9 s, `trainsim timetable`) slower from the
 	 * start, and passes Bravo after 08:07:30 while arriving on time */
 	tt_case_close(&k);
-	if (tt_case_open(&k, st, file, 1, 0))
+	if (tt_case_open(&k, st, file, 1, 0, 0))
 		goto done;
 	p = &k.chk.passes[0];
 	CHECK(p->late_s >= 0.05 && k.chk.sections[0].late_s < 0.05 && k.chk.sections[1].late_s < 0.05,
@@ -1232,6 +1278,134 @@ static void timetable_pass_checks(struct ts_stock *st)
 	svg_text_checks(svg, "late arrival (s late)", 0);
 	svg_text_checks(svg, "on time at every stop", 0);
 	CHECK(svg_has_text(svg, "Bravo (pass)", PK_FONT_NOTE_PX) == 1, "late pass: its name labelled");
+done:
+	tt_case_close(&k);
+}
+
+/* --- the blocking-time stairs (timetable --blocking --plot) --- */
+
+/* The regional service to Charlie only: the block from Charlie entry
+ * (27.4 km) to Charlie exit (28.0 km) is entered but never cleared, as
+ * the head stops at 27.9 km, short of the exit signal. */
+static const char to_charlie_yaml[] =
+	"name: To Charlie\n"
+	"train: db_425\n"
+	"route: %s\n"
+	"stops:\n"
+	"  - {name: Alpha, depart: \"08:00:00\"}\n"
+	"  - {name: Bravo, arrive: \"08:08:30\", depart: \"08:09:30\"}\n"
+	"  - {name: Charlie, arrive: \"08:18:00\"}\n";
+
+/* The stairs' shade: TS_PLOT_RGB_BLOCKING at TS_PLOT_BAND_ALPHA over the
+ * graph's white; an inset of 2 px keeps the hairline outlines out of a
+ * box counted. */
+#define STAIRS_INSET_PX 2
+
+static void timetable_blocking_checks(struct ts_stock *st)
+{
+	const unsigned shade = over_white(TS_PLOT_RGB_BLOCKING);
+	struct tt_case k;
+	if (tt_case_open(&k, st, "timetables/regional_demo.yaml", 0, 0, 1))
+		goto done;
+	const struct ts_blocking *b = &k.chk.blocking;
+	/* routes/demo.yaml: 19 main signals up, Alpha exit at 0.1 km to Delta
+	 * entry at 41.5 km, all between Alpha (0 km) and Delta (42 km): 18
+	 * block sections; the last cleared when the head reaches 41.5 km +
+	 * overlap 50 m + the DB 425's 67.5 m = 41.6175 km, short of Delta */
+	CHECK(b->nblocks == 18, "stairs: %zu blocks, want 18", b->nblocks);
+	if (b->nblocks != 18)
+		goto done;
+	for (size_t i = 0; i < b->nblocks; i++)
+		CHECK(b->blocks[i].cleared, "stairs: block %zu cleared", i);
+	const struct ts_block *first = &b->blocks[0], *last = &b->blocks[b->nblocks - 1];
+	CHECK(first->from_m == 100 && first->to_m == 2500 && last->from_m == 38800 &&
+		      last->to_m == 41500, "stairs: the first block 0.1 - 2.5 km, the last "
+	      "38.8 - 41.5 km");
+	/* Alpha exit has no distant signal: its sight point 0.1 km - 150 m
+	 * lies behind the train at rest, so the approach begins at the
+	 * departure, 08:00:00 = 28800 s, and the block 6 s (setup) + 9 s
+	 * (reaction) before it (the route's blocking defaults) */
+	CHECK_NEAR(first->start_s, 28800 - 6 - 9, 1e-6, 0, "stairs: the first block's start");
+	struct tt_ctx c = {k.tt, k.rt, k.t, &k.chk};
+	struct ts_plot_layout lay;
+	char png[256], svg[256];
+	render_all("stairs", render_tt, &c, &lay, png, sizeof png);
+	size_check(png, &lay, TS_PLOT_TIMETABLE_W_PX, TS_PLOT_TIMETABLE_H_PX);
+	strip_checks("stairs", &lay);
+	const struct ts_plot_area *g = &lay.area[0];
+	CHECK(g->xmin <= first->start_s && g->xmax >= last->end_s,
+	      "stairs: the time axis %.1f - %.1f s holds the stairs %.1f - %.1f s", g->xmin,
+	      g->xmax, first->start_s, last->end_s);
+	/* the first box, its outline left out: its blocking time (138.8 s,
+	 * the text table) of the axis's some 1600 s across 958 px, 2.4 km of
+	 * 42 km down 596 px: about 80 x 34 px, 72 x 28 px inside.  The
+	 * departure's time on its white box (some 60 x 14 px), its circle, the
+	 * run and the schedule cross it: they cover less than three quarters */
+	double xa = area_x(g, first->start_s) + STAIRS_INSET_PX;
+	double xb = area_x(g, first->end_s) - STAIRS_INSET_PX;
+	double ya = area_y(g, first->from_m) + STAIRS_INSET_PX;
+	double yb = area_y(g, first->to_m) - STAIRS_INSET_PX;
+	double box = (xb - xa) * (yb - ya);
+	long in = near_in(png, shade, xa, xb, ya, yb, 0);
+	CHECK(box > 1000 && in >= box / 4, "stairs: %ld px of the shade in the first box of %.0f px",
+	      in, box);
+	/* beyond the last block's end, at its position, to the graph's right
+	 * edge: no block there */
+	long beyond = near_in(png, shade, area_x(g, last->end_s) + STAIRS_INSET_PX, g->x1_px,
+			      area_y(g, last->from_m) + STAIRS_INSET_PX,
+			      area_y(g, last->to_m) - STAIRS_INSET_PX, 0);
+	CHECK(beyond == 0, "stairs: %ld px of the shade after the last block ends", beyond);
+	/* and none before the first block starts at its position */
+	long before = near_in(png, shade, g->x0_px, area_x(g, first->start_s) - STAIRS_INSET_PX, ya,
+			      yb, 0);
+	CHECK(before == 0, "stairs: %ld px of the shade before the first block starts", before);
+	/* the shade only in the graph */
+	long out = near_in(png, shade, g->x0_px, g->x1_px, g->y0_px, g->y1_px, 1);
+	CHECK(out == 0, "stairs: %ld px of the shade outside the graph", out);
+	/* the runs still drawn over the stairs */
+	colour_check(png, "minimum-time run over the stairs", TS_PLOT_RGB_MINIMUM, g, 500);
+	path_in(svg, sizeof svg, "stairs.svg");
+	svg_text_checks(svg, "blocking time (block sections)", 1);
+	svg_text_checks(svg, "block not cleared (no end)", 0);
+	tt_case_close(&k);
+
+	/* a block not cleared: open to the graph's right edge */
+	char route[4096], file[256];
+	if (!realpath("routes/demo.yaml", route)) {
+		CHECK(0, "routes/demo.yaml: %s", strerror(errno));
+		return;
+	}
+	path_in(file, sizeof file, "to_charlie.yaml");
+	FILE *f = fopen(file, "w");
+	CHECK(f != NULL, "write %s", file);
+	if (!f)
+		return;
+	fprintf(f, to_charlie_yaml, route);
+	fclose(f);
+	if (tt_case_open(&k, st, file, 0, 0, 1))
+		goto done;
+	b = &k.chk.blocking;
+	/* the 13 blocks from Alpha exit to Charlie exit (signals 0.1 ... 28.0
+	 * km), the last not cleared */
+	CHECK(b->nblocks == 13, "to Charlie: %zu blocks, want 13", b->nblocks);
+	if (b->nblocks != 13)
+		goto done;
+	last = &b->blocks[12];
+	CHECK(!last->cleared && b->blocks[11].cleared && last->from_m == 27400 && last->to_m == 28000,
+	      "to Charlie: 27.4 - 28.0 km not cleared, the one before cleared");
+	c = (struct tt_ctx){k.tt, k.rt, k.t, &k.chk};
+	render_all("stairs_open", render_tt, &c, &lay, png, sizeof png);
+	g = &lay.area[0];
+	/* 0.6 km of some 29 km down 596 px: 12 px high, 8 px inside; the last
+	 * 8 columns before the right edge (the arrival's circle at 08:18:00
+	 * lies some 30 px left of it) */
+	long open = near_in(png, shade, g->x1_px - 10, g->x1_px - STAIRS_INSET_PX,
+			    area_y(g, last->from_m) + STAIRS_INSET_PX,
+			    area_y(g, last->to_m) - STAIRS_INSET_PX, 0);
+	CHECK(open >= 8 * 4, "to Charlie: the open block reaches the right edge (%ld px)", open);
+	path_in(svg, sizeof svg, "stairs_open.svg");
+	svg_text_checks(svg, "blocking time (block sections)", 1);
+	svg_text_checks(svg, "block not cleared (no end)", 1);
 done:
 	tt_case_close(&k);
 }
@@ -1297,7 +1471,7 @@ static enum ts_status render_gradetable(const char *path, const void *ctx,
 /* Pixels of exactly @rgb in columns [@xa, @xb) and rows [@ya, @yb). */
 static long box_count(const char *png, unsigned rgb, double xa, double xb, double ya, double yb)
 {
-	struct ts_plot_area box = {xa, ya, xb, yb};
+	struct ts_plot_area box = {.x0_px = xa, .y0_px = ya, .x1_px = xb, .y1_px = yb};
 	struct count c;
 	if (read_png(png, rgb, &box, &c))
 		return -1;
@@ -1551,6 +1725,7 @@ int main(void)
 	timetable_on_time_checks(st);
 	timetable_late_checks(st);
 	timetable_pass_checks(st);
+	timetable_blocking_checks(st);
 	effort_checks(st);
 	loadtable_checks(st);
 	path_checks(st);
