@@ -23,8 +23,8 @@ fail() {
 [ -f "$d/cmd" ] || fail "no cmd file"
 for f in "$d"/*; do
 	case ${f##*/} in
-	cmd | status | stderr | stdout | tol | keys | why | post) ;;
-	*) fail "unknown file ${f##*/} (cmd status stderr stdout tol keys why post)" ;;
+	cmd | status | stderr | stdout | tol | keys | why | post | novalgrind) ;;
+	*) fail "unknown file ${f##*/} (cmd status stderr stdout tol keys why post novalgrind)" ;;
 	esac
 done
 want_status=0
@@ -36,6 +36,9 @@ mkdir -p "$tmp/work"
 TS_TMP="$tmp/work"
 eval "set -- $(cat "$d/cmd")"
 t0=$(date +%s)
+# a case of many simulations may run without valgrind (its file says why);
+# the sanitizer half checks its memory
+[ -f "$d/novalgrind" ] && [ -s "$d/novalgrind" ] && RUN=""
 if [ -n "$RUN" ]; then
 	timeout -k 10 "$LIMIT" valgrind -q --error-exitcode=99 --leak-check=full \
 		--errors-for-leak-kinds=definite --show-leak-kinds=definite \

@@ -39,6 +39,9 @@
 #           valgrind); it fails the case by exiting non-zero, its output
 #           saying why (tests/options.sh: the options_* cases;
 #           tests/outputs.sh: the outputs_* cases)
+#   novalgrind  why the cmd runs without valgrind even under VALGRIND=1 (a
+#           case of many simulations, tens of seconds under valgrind, whose
+#           memory the sanitizer half checks with ASan and LeakSanitizer)
 # Any other file in a case's directory fails it (a misspelt name would
 # skip its check).  The cmd and the post each run under `timeout`.
 #
@@ -50,7 +53,8 @@
 #   120 s  a golden case's cmd, and again its post (the slowest case:
 #          options_response 4 s plainly, options_maxload 18 s under
 #          ASan/UBSan)
-#   300 s  the same under valgrind (the slowest: response_run_random 50 s)
+#   300 s  the same under valgrind (the slowest: timetable_flat_eco 16 s;
+#          response_run_random, 50 s, runs without it: novalgrind)
 #   the fuzz targets: FUZZ_SECONDS + 60 s each; the self-test: 120 s
 # (each timed alone, on the shared 2-core machine)
 #

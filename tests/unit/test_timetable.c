@@ -492,6 +492,12 @@ int main(void)
 			continue;
 		char path[600];
 		snprintf(path, sizeof path, "timetables/%s", de->d_name);
+		/* the timetables built over Ostsachsen (README) are checked on
+		 * time and feasible by tests/golden/timetable_build_check and
+		 * tests/unit/test_serve.c; their eco drives take 5 s here (13 s
+		 * under ASan) and add no path the demo's do not take */
+		if (!strncmp(de->d_name, "ostsachsen_", 11))
+			continue;
 		eco_checks(path, &infeasible);
 		n++;
 	}
