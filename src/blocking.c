@@ -20,7 +20,14 @@
  * headway is
  *   h = max_k (end_A,k - start_B,k)
  * over the blocks both clear, and for two trains alike the largest
- * blocking time. */
+ * blocking time.
+ *
+ * Two trains conflict on block k where their blocking times overlap,
+ * max(start_A, start_B) < min(end_A, end_B).  Compressed after UIC 406,
+ * trains 0 .. n-1 in order depart at
+ *   t_0 = 0,  t_i = max(t_{i-1}, max_{j<i} (t_j + h(j, i))),
+ * and the pattern occupies the line for t_{n-1} + h(n-1, 0): until the
+ * first train of the next period could follow the last. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -171,5 +178,76 @@ enum ts_status ts_headway(const struct ts_blocking *a, const struct ts_blocking 
 	if (!out->nshared)
 		return ts_err_set(e, TS_ERR_INPUT, "the two runs share no block section that both "
 				  "clear, so no headway follows from their blocking times");
+	return TS_OK;
+}
+
+/* the end of a block's blocking time: never, when the train does not clear it */
+static double end_of(const struct ts_block *b)
+{
+	return b->cleared ? b->end_s : INFINITY;
+}
+
+enum ts_status ts_blocking_conflicts(const struct ts_blocking *const *sets, const double *t0_s,
+				     size_t n, struct ts_conflict **out, size_t *nout,
+				     struct ts_err *e)
+{
+	*out = NULL;
+	*nout = 0;
+	size_t cap = 0;
+	for (size_t a = 0; a < n; a++)
+		for (size_t b = a + 1; b < n; b++) {
+			double da = t0_s ? t0_s[a] : 0, db = t0_s ? t0_s[b] : 0;
+			for (size_t i = 0; i < sets[a]->nblocks; i++) {
+				const struct ts_block *x = &sets[a]->blocks[i];
+				for (size_t j = 0; j < sets[b]->nblocks; j++) {
+					const struct ts_block *y = &sets[b]->blocks[j];
+					if (y->entry != x->entry)
+						continue;
+					double from = fmax(x->start_s + da, y->start_s + db);
+					double to = fmin(end_of(x) + da, end_of(y) + db);
+					if (!(to > from))
+						continue;
+					if (*nout == cap) {
+						size_t nc = cap ? 2 * cap : 16;
+						struct ts_conflict *p = realloc(*out, nc * sizeof *p);
+						if (!p) {
+							free(*out);
+							*out = NULL;
+							*nout = 0;
+							return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+						}
+						*out = p;
+						cap = nc;
+					}
+					(*out)[(*nout)++] = (struct ts_conflict){a, b, x->entry, from, to,
+										 to - from};
+				}
+			}
+		}
+	return TS_OK;
+}
+
+enum ts_status ts_blocking_compress(const struct ts_blocking *const *sets, size_t n,
+				    double *t_s, double *occupation_s, struct ts_err *e)
+{
+	*occupation_s = 0;
+	if (!n)
+		return ts_err_set(e, TS_ERR_INPUT, "no train to compress");
+	struct ts_err quiet;
+	for (size_t i = 0; i < n; i++) {
+		/* in the order given: never before the train ahead */
+		t_s[i] = i ? t_s[i - 1] : 0;
+		for (size_t j = 0; j < i; j++) {
+			struct ts_headway h;
+			ts_err_init(&quiet);
+			if (ts_headway(sets[j], sets[i], &h, &quiet) == TS_OK &&
+			    t_s[j] + h.headway_s > t_s[i])
+				t_s[i] = t_s[j] + h.headway_s;
+		}
+	}
+	struct ts_headway back;
+	ts_err_init(&quiet);
+	double h0 = ts_headway(sets[n - 1], sets[0], &back, &quiet) == TS_OK ? back.headway_s : 0;
+	*occupation_s = t_s[n - 1] + (h0 > 0 ? h0 : 0);
 	return TS_OK;
 }

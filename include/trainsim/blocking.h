@@ -91,4 +91,39 @@ struct ts_headway {
 enum ts_status ts_headway(const struct ts_blocking *a, const struct ts_blocking *b,
 			  struct ts_headway *out, struct ts_err *e);
 
+/** Two trains' blocking times overlapping on one block section: trains
+ * @a < @b (indices of the set), the block (its entry signal), and the
+ * overlap on the clock, from @from_s to @to_s. */
+struct ts_conflict {
+	size_t a, b;
+	size_t entry;               /* the block's entry signal (route->signals) */
+	double from_s, to_s;        /* the later start, the earlier end */
+	double overlap_s;           /* to_s - from_s, more than 0 */
+};
+
+/**
+ * The conflicts among the @n blocking-time sets @sets (all over the same
+ * route and direction, each shifted by @t0_s[i], e.g. its departure on the
+ * clock; @t0_s NULL: as they are): every block two trains both use where
+ * their blocking times overlap by more than 0 (a block one does not clear
+ * is blocked from its start on).  *@out is the caller's (free), in order of
+ * the first train, the second, the block; *@nout how many.
+ */
+enum ts_status ts_blocking_conflicts(const struct ts_blocking *const *sets, const double *t0_s,
+				     size_t n, struct ts_conflict **out, size_t *nout,
+				     struct ts_err *e);
+
+/**
+ * Compression after UIC 406: the @n trains of @sets (each timed from its
+ * own departure) in the order given, each departing as early as its
+ * blocking times allow behind all the trains before it,
+ *   t_0 = 0,  t_i = max(t_{i-1}, max over j < i of (t_j + h(j, i)))
+ * (h the least headway, ts_headway; a pair that shares no block: 0), into
+ * @t_s[i]; *@occupation_s the time the compressed pattern takes, until the
+ * first train could follow the last again: t_{n-1} + h(n-1, 0).  The
+ * capacity consumption of a period T is occupation / T.
+ */
+enum ts_status ts_blocking_compress(const struct ts_blocking *const *sets, size_t n,
+				    double *t_s, double *occupation_s, struct ts_err *e);
+
 #endif

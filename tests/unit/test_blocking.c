@@ -575,6 +575,63 @@ static void at_stops(void)
 	brun_done(&u);
 }
 
+/* Conflicts and compression on hand-made blocking times (s from each
+ * train's departure) of two blocks, entries 0 and 1:
+ *   A: [0, 100], [50, 150];  B: [-10, 60], [20, 90]
+ * Conflicts with B departing 80 s after A: B's [70, 140] against A's
+ * [0, 100] overlaps on [70, 100], 30 s; B's [100, 170] against A's [50, 150]
+ * on [100, 150], 50 s.  B departing 160 s after A: [150, 220] and
+ * [180, 250] after A's ends, none.
+ * Headways (ts_headway, max_k end_X - start_Y): h(A,A) = max(100 - 0,
+ * 150 - 50) = 100; h(A,B) = max(100 + 10, 150 - 20) = 130; h(B,A) =
+ * max(60 - 0, 90 - 50) = 60; h(B,B) = max(60 + 10, 90 - 20) = 70.
+ * Compressed, A B A: t = 0, 0 + 130 = 130, max(130, 0 + 100, 130 + 60) =
+ * 190; occupation 190 + h(A, A) = 290.  A A A: 0, 100, 200; 300. */
+static void conflicts_compression(void)
+{
+	struct ts_block ab[2] = {hand_block(0, 0, 100), hand_block(1, 50, 150)};
+	struct ts_block bb[2] = {hand_block(0, -10, 60), hand_block(1, 20, 90)};
+	struct ts_blocking A = {2, ab}, B = {2, bb};
+	const struct ts_blocking *set[3] = {&A, &B, &A};
+	struct ts_conflict *c = NULL;
+	size_t nc = 0;
+	struct ts_err e;
+	ts_err_init(&e);
+	double t0[2] = {0, 80};
+	CHECK(ts_blocking_conflicts(set, t0, 2, &c, &nc, &e) == TS_OK && nc == 2,
+	      "B 80 s behind A: %zu conflicts (want 2) %s", nc, e.msg);
+	if (nc == 2) {
+		CHECK(c[0].a == 0 && c[0].b == 1 && c[0].entry == 0, "the first on block 0");
+		CHECK_NEAR(c[0].from_s, 70, 0, 0, "block 0 from B's start, 80 - 10");
+		CHECK_NEAR(c[0].to_s, 100, 0, 0, "block 0 to A's end");
+		CHECK_NEAR(c[0].overlap_s, 30, 0, 0, "block 0: 30 s");
+		CHECK_NEAR(c[1].overlap_s, 50, 0, 0, "block 1: 150 - 100 = 50 s");
+	}
+	free(c);
+	t0[1] = 160;
+	CHECK(ts_blocking_conflicts(set, t0, 2, &c, &nc, &e) == TS_OK && nc == 0,
+	      "B 160 s behind A: %zu conflicts (want 0)", nc);
+	free(c);
+	/* a block A does not clear is blocked from its start on */
+	ab[1] = hand_block(1, 50, NAN);
+	t0[1] = 1000;
+	CHECK(ts_blocking_conflicts(set, t0, 2, &c, &nc, &e) == TS_OK && nc == 1 &&
+		      c[0].entry == 1 && c[0].from_s == 1020 && c[0].to_s == 1090,
+	      "A never clears block 1: B's whole [1020, 1090] conflicts (%zu)", nc);
+	free(c);
+	ab[1] = hand_block(1, 50, 150);
+
+	double t[3], occ;
+	CHECK(ts_blocking_compress(set, 3, t, &occ, &e) == TS_OK, "compress A B A: %s", e.msg);
+	CHECK_NEAR(t[1], 130, 0, 0, "B at h(A,B) = 130 s");
+	CHECK_NEAR(t[2], 190, 0, 0, "A again at B's 130 + h(B,A) 60 = 190 s");
+	CHECK_NEAR(occ, 290, 0, 0, "A B A occupies 190 + h(A,A) = 290 s");
+	const struct ts_blocking *same[3] = {&A, &A, &A};
+	CHECK(ts_blocking_compress(same, 3, t, &occ, &e) == TS_OK && t[1] == 100 && t[2] == 200 &&
+		      occ == 300,
+	      "A A A: %g %g, occupation %g (want 100 200 300)", t[1], t[2], occ);
+}
+
 int main(void)
 {
 	check_traps();
@@ -586,6 +643,7 @@ int main(void)
 	closed_form();
 	headway_same();
 	headway_hand();
+	conflicts_compression();
 	stall();
 	reversed();
 	at_stops();
