@@ -80,21 +80,19 @@ static enum ts_status fastest_section(struct ts_sim *sim, size_t i, struct ts_ec
 
 /* The passes of section @i (departed at @leave): when the minimum-time run
  * and the driven one pass each, from the departure (the minimum's clock
- * times follow in ts_timetable_check) */
+ * times follow in ts_timetable_check); @pm has room for twice its passes,
+ * the first half the minimum-time run's times when not eco */
 static enum ts_status time_passes(struct ts_sim *sim, const struct ts_timetable *tt,
 				  const struct ts_route *rt, struct ts_tt_check *c, size_t i,
-				  double leave, struct ts_err *e)
+				  double leave, struct ts_pass_result *pm, struct ts_err *e)
 {
 	size_t first, np = ts_route_section_passes(rt, i, &first);
-	if (!np)
-		return TS_OK;
-	struct ts_pass_result *pm = calloc(2 * np, sizeof *pm), *pd = pm + np;
-	if (!pm)
-		return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
+	struct ts_pass_result *pd = pm + np;
 	struct ts_eco_section x;
 	struct ts_section_result r;
-	enum ts_status st = fastest_section(sim, i, &x, pm, e);
-	if (!st && c->eco)
+	enum ts_status st = TS_OK;
+	/* without eco the section's minimum-time run has timed them already */
+	if (c->eco && !(st = fastest_section(sim, i, &x, pm, e)))
 		st = ts_sim_run_section_passing(sim, i, &c->drives[i], &r, pd, e);
 	for (size_t k = 0; !st && k < np; k++) {
 		struct ts_tt_pass_check *p = &c->passes[first + k];
@@ -113,7 +111,6 @@ static enum ts_status time_passes(struct ts_sim *sim, const struct ts_timetable 
 				p->scheduled_s = tt->passes[q].pass_s;
 		p->late_s = isnan(p->scheduled_s) ? 0 : fmax(0, p->driven_s - p->scheduled_s);
 	}
-	free(pm);
 	return st;
 }
 
@@ -129,13 +126,18 @@ static enum ts_status check_sections(struct ts_sim *sim, const struct ts_timetab
 		struct ts_tt_section *s = &c->sections[i];
 		s->scheduled_s = tt->stops[i + 1].arrive_s - tt->stops[i].depart_s;
 		s->allowed_s = tt->stops[i + 1].arrive_s - leave;
+		size_t first, np = ts_route_section_passes(rt, i, &first);
+		struct ts_pass_result *pm = np ? calloc(2 * np, sizeof *pm) : NULL;
+		if (np && !pm)
+			return ts_err_set(e, TS_ERR_NOMEM, "out of memory");
 		enum ts_status st = o->eco ? ts_opt_eco_section(sim, rt, t, i, s->allowed_s, &o->opt,
 								 &s->eco, e)
-					   : fastest_section(sim, i, &s->eco, NULL, e);
-		if (st)
-			return st;
+					   : fastest_section(sim, i, &s->eco, pm, e);
 		c->drives[i] = s->eco.eco;
-		if ((st = time_passes(sim, tt, rt, c, i, leave, e)))
+		if (!st && np)
+			st = time_passes(sim, tt, rt, c, i, leave, pm, e);
+		free(pm);
+		if (st)
 			return st;
 		double dist_m = rt->stops[i + 1].at_m - rt->stops[i].at_m;
 		s->required_s = s->eco.minimum_s * tt->supplement_percent / 100 +
